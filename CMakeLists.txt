@@ -1,0 +1,127 @@
+cmake_minimum_required(VERSION 3.16)
+project(regolith CXX)
+
+# C++17: ROS 1 message headers do not compile under C++20 (see shared/PLATFORM.md).
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+option(REGOLITH_NATIVE "Tune for the build machine (AVX2/AVX-512, FMA)" ON)
+set(REGOLITH_OPT_FLAGS -O3)
+if(REGOLITH_NATIVE)
+  list(APPEND REGOLITH_OPT_FLAGS -march=native)
+endif()
+# Python3 must be Debian's: catkin and the urdf config use it (PLATFORM.md pitfalls 1-2).
+set(PYTHON_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "")
+set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "")
+
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(OpenMP REQUIRED)
+find_package(yaml-cpp REQUIRED)
+
+# ROS is optional for the core: without catkin the core library, tools and unit tests still build.
+find_package(catkin QUIET COMPONENTS roscpp std_msgs geometry_msgs sensor_msgs visualization_msgs
+             message_generation tf2 tf2_ros urdf)
+set(REGOLITH_WITH_ROS ${catkin_FOUND})
+
+if(REGOLITH_WITH_ROS)
+  file(GLOB REGOLITH_MSGS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/msg ${CMAKE_CURRENT_SOURCE_DIR}/msg/*.msg)
+  file(GLOB REGOLITH_SRVS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/srv ${CMAKE_CURRENT_SOURCE_DIR}/srv/*.srv)
+  if(REGOLITH_MSGS)
+    add_message_files(FILES ${REGOLITH_MSGS})
+  endif()
+  if(REGOLITH_SRVS)
+    add_service_files(FILES ${REGOLITH_SRVS})
+  endif()
+  if(REGOLITH_MSGS OR REGOLITH_SRVS)
+    generate_messages(DEPENDENCIES std_msgs geometry_msgs sensor_msgs)
+  endif()
+  catkin_package(
+    INCLUDE_DIRS src/core
+    LIBRARIES regolith_core
+    CATKIN_DEPENDS roscpp std_msgs geometry_msgs sensor_msgs visualization_msgs message_runtime tf2 tf2_ros urdf)
+  set(REGOLITH_BIN_DIR ${CATKIN_DEVEL_PREFIX}/lib/regolith)
+else()
+  set(REGOLITH_BIN_DIR ${CMAKE_BINARY_DIR}/bin)
+  enable_testing()
+endif()
+
+# ---------------------------------------------------------------- core (ROS-free)
+file(GLOB_RECURSE REGOLITH_CORE_SRC CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/core/*.cpp)
+# The Bullet wheel coupler lives in coupling/bullet_* and is built into its own library.
+list(FILTER REGOLITH_CORE_SRC EXCLUDE REGEX ".*/coupling/bullet_.*")
+add_library(regolith_core ${REGOLITH_CORE_SRC})
+target_include_directories(regolith_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src/core)
+target_link_libraries(regolith_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX yaml-cpp)
+target_compile_options(regolith_core PRIVATE ${REGOLITH_OPT_FLAGS} -Wall -Wextra -Wno-maybe-uninitialized)
+target_compile_definitions(regolith_core PUBLIC REGOLITH_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+set_target_properties(regolith_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# ---------------------------------------------------------------- ROS-free tools
+file(GLOB REGOLITH_TOOLS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/tools/*.cpp)
+foreach(tool_src ${REGOLITH_TOOLS})
+  get_filename_component(tool ${tool_src} NAME_WE)
+  add_executable(${tool} ${tool_src})
+  target_link_libraries(${tool} regolith_core)
+  target_compile_options(${tool} PRIVATE ${REGOLITH_OPT_FLAGS})
+  set_target_properties(${tool} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${REGOLITH_BIN_DIR})
+endforeach()
+
+# ---------------------------------------------------------------- ROS nodes
+if(REGOLITH_WITH_ROS)
+  find_package(Bullet REQUIRED)       # CMake's module; Bullet's CONFIG mode is broken on Debian
+  find_package(urdfdom REQUIRED)
+  include_directories(${catkin_INCLUDE_DIRS})
+  file(GLOB REGOLITH_ROS_SRC CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/ros/*.cpp)
+  file(GLOB REGOLITH_BULLET_SRC CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/core/coupling/bullet_*.cpp)
+  if(REGOLITH_BULLET_SRC)
+    add_library(regolith_bullet ${REGOLITH_BULLET_SRC})
+    target_include_directories(regolith_bullet PUBLIC ${BULLET_INCLUDE_DIRS})
+    target_link_libraries(regolith_bullet PUBLIC regolith_core ${BULLET_LIBRARIES})
+  endif()
+  if(REGOLITH_ROS_SRC)
+    add_library(regolith_ros ${REGOLITH_ROS_SRC})
+    target_link_libraries(regolith_ros PUBLIC regolith_core ${catkin_LIBRARIES})
+    if(TARGET regolith_bullet)
+      target_link_libraries(regolith_ros PUBLIC regolith_bullet)
+    endif()
+    add_dependencies(regolith_ros ${${PROJECT_NAME}_EXPORTED_TARGETS} ${catkin_EXPORTED_TARGETS})
+  endif()
+  file(GLOB REGOLITH_NODES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/nodes/*.cpp)
+  foreach(node_src ${REGOLITH_NODES})
+    get_filename_component(node ${node_src} NAME_WE)
+    add_executable(${node} ${node_src})
+    target_link_libraries(${node} regolith_ros)
+    add_dependencies(${node} ${${PROJECT_NAME}_EXPORTED_TARGETS} ${catkin_EXPORTED_TARGETS})
+    set_target_properties(${node} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${REGOLITH_BIN_DIR})
+  endforeach()
+endif()
+
+# ---------------------------------------------------------------- tests
+# Every test/unit/test_*.cpp and test/physics/test_*.cpp is one gtest executable (no ROS master).
+find_package(GTest REQUIRED)
+file(GLOB REGOLITH_GTESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/unit/test_*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/test/physics/test_*.cpp)
+add_custom_target(regolith_tests)
+foreach(test_src ${REGOLITH_GTESTS})
+  get_filename_component(test_name ${test_src} NAME_WE)
+  add_executable(${test_name} ${test_src})
+  target_link_libraries(${test_name} regolith_core GTest::gtest GTest::gtest_main)
+  target_compile_options(${test_name} PRIVATE ${REGOLITH_OPT_FLAGS})
+  add_test(NAME ${test_name} COMMAND ${test_name} WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties(${test_name} PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2")
+  add_dependencies(regolith_tests ${test_name})
+endforeach()
+if(REGOLITH_WITH_ROS)
+  find_package(rostest QUIET)
+  file(GLOB REGOLITH_ROSTESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/ros/*.test)
+  if(rostest_FOUND)
+    foreach(rt ${REGOLITH_ROSTESTS})
+      get_filename_component(rt_name ${rt} NAME_WE)
+      add_test(NAME rostest_${rt_name}
+               COMMAND ${CMAKE_COMMAND} -E env ROS_HOME=${CMAKE_BINARY_DIR}/ros_home
+                       ${CMAKE_BINARY_DIR}/devel/env.sh rostest --text ${rt})
+    endforeach()
+  endif()
+endif()

@@ -1,0 +1,122 @@
+#pragma once
+// The DEM world: particles, walls, one contact model, gravity. Configure, initialise(), then
+// step(). Velocity-Verlet integration as LIGGGHTS' nve/sphere; forces summed per thread and
+// reduced in a fixed order, so a fixed thread count gives bit-identical runs.
+#include <array>
+#include <functional>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "contact/contact_model.hpp"
+#include "geometry/wall.hpp"
+#include "material/material.hpp"
+#include "neighbor/neighbor_list.hpp"
+#include "world/body_dynamics.hpp"
+#include "world/particles.hpp"
+
+namespace regolith {
+
+// Raised when a run turns unstable (NaN, a particle crossing too much of its radius in a step).
+class SimulationError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct WorldSettings {
+  Vec3 gravity{0, 0, -9.81};       // m/s^2, any vector (Moon: 1.62, Mars: 3.71)
+  double time_step = 0;            // s; 0 = time_step_safety x critical time step
+  double time_step_safety = 0.2;   // fraction of the critical time step, in (0, 0.5]
+  double skin = 0;                 // m; 0 = half the largest particle radius
+  int threads = 1;
+  double max_step_travel = 0.5;    // stop when a particle moves more than this x its radius per step
+};
+
+class World {
+ public:
+  World() = default;
+  explicit World(const WorldSettings& s) : settings_(s) {}
+
+  WorldSettings& settings() { return settings_; }
+  MaterialTable& materials() { return materials_; }
+  const MaterialTable& materials() const { return materials_; }
+  void set_contact_model(const ContactModelSpec& spec) { spec_ = spec; }
+  const ContactModel& contact_model() const { return model_; }
+
+  int add_sphere(const Vec3& x, double radius, int material, const Vec3& v = Vec3::Zero());
+  Wall& add_wall(std::unique_ptr<Wall> w);
+  template <class W, class... A>
+  W& emplace_wall(A&&... a) {
+    return static_cast<W&>(add_wall(std::make_unique<W>(std::forward<A>(a)...)));
+  }
+  void set_body_dynamics(std::unique_ptr<BodyDynamics> b) { bodies_ = std::move(b); }
+  BodyDynamics* body_dynamics() { return bodies_.get(); }
+
+  // Validates everything, derives the time step, builds neighbour lists and the first forces.
+  // Throws std::invalid_argument naming the setting at fault.
+  void initialise();
+  bool initialised() const { return initialised_; }
+  void step();
+  void run(std::uint64_t steps) { for (std::uint64_t k = 0; k < steps; ++k) step(); }
+
+  // Critical time step of the current particles and materials (Rayleigh time for Hertz, the
+  // spring period for linear laws), and the bound above which a user time step is refused.
+  double critical_time_step() const;
+  double max_stable_time_step() const { return 0.5 * critical_time_step(); }
+  double dt() const { return dt_; }
+  double time() const { return time_; }
+  std::uint64_t steps() const { return steps_; }
+
+  Particles& particles() { return p_; }
+  const Particles& particles() const { return p_; }
+  std::vector<std::unique_ptr<Wall>>& walls() { return walls_; }
+  const std::vector<std::unique_ptr<Wall>>& walls() const { return walls_; }
+  NeighborList& neighbors() { return nlist_; }
+
+  double kinetic_energy() const;           // translational + rotational, bodies included
+  double max_speed() const;
+  std::size_t touching_pairs() const { return touching_; }
+  std::size_t memory_bytes() const;
+  // Removes particles for which keep(i) is false (free spheres only), keeping order.
+  std::size_t remove_particles_if_not(const std::function<bool(std::size_t)>& keep);
+
+  // Per-particle wall contact history (one entry per touched wall feature).
+  static constexpr int kMaxHistory = 16;
+  struct WallContactState {
+    int wall, feature;
+    std::array<double, kMaxHistory> h;
+  };
+  std::vector<std::vector<WallContactState>>& wall_history() { return wall_hist_; }
+  void restore_clock(double time, std::uint64_t steps) { time_ = time; steps_ = steps; }
+
+ private:
+  void compute_forces();
+  void pair_forces();
+  void wall_forces();
+  void check_stability() const;
+  void predict_velocities();
+
+  WorldSettings settings_;
+  MaterialTable materials_;
+  ContactModelSpec spec_;
+  ContactModel model_;
+  Particles p_;
+  std::vector<std::unique_ptr<Wall>> walls_;
+  std::unique_ptr<BodyDynamics> bodies_;
+  NeighborList nlist_;
+  std::vector<std::vector<WallContactState>> wall_hist_;
+  std::vector<double> k_self_;  // E_i d_i per particle (seed 001 eq. 3)
+  // Velocities at the end of the step, predicted from the last accelerations: the dashpots see
+  // v(t+dt) to O(dt^2) instead of the half-step velocity, which keeps restitution exact at
+  // practical time steps.
+  std::vector<Vec3> v_pred_, w_pred_;
+  std::vector<std::vector<Vec3>> thread_f_, thread_t_;
+  std::vector<std::vector<int>> thread_c_;
+  bool initialised_ = false, need_k_lin_ = false;
+  double dt_ = 0, time_ = 0, gap_ = 0;
+  std::uint64_t steps_ = 0;
+  std::size_t touching_ = 0;
+};
+
+}  // namespace regolith
