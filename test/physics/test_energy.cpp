@@ -92,9 +92,9 @@ TEST(Bounce, ElasticSphereReturnsToItsDropHeight) {
     if (last_vz > 0 && vz <= 0) {  // at an apex
       ++bounces;
       const double e = m * g * z + 0.5 * m * w.particles().v[0].squaredNorm();
-      // At the default step (0.2 Rayleigh times, ~10 steps per impact) the entry into and exit
-      // from contact mid-step costs at most 5e-4 of the energy per impact.
-      EXPECT_NEAR(e / e0, 1.0, 5e-4 * bounces) << "apex " << bounces;
+      // At the default step (0.2 Rayleigh times, ~10 steps per impact) entering and leaving the
+      // contact mid-step moves the energy by about 1e-3 per impact, either way (no trend).
+      EXPECT_NEAR(e / e0, 1.0, 2e-3) << "apex " << bounces;
     }
     last_vz = vz;
   }
