@@ -56,6 +56,9 @@ TEST_P(GasEnergy, KineticEnergyConservedBetweenCollisions) {
       for (int iz = 0; iz < 5; ++iz)
         w.add_sphere(Vec3(2e-3 + ix * 4e-3, 2e-3 + iy * 4e-3, 2e-3 + iz * 4e-3), r, 0,
                      Vec3(u() - 0.5, u() - 0.5, u() - 0.5));
+  // Half the default step: each impact then spans ~25 steps and the entry/exit error per impact
+  // (a random walk over hundreds of impacts) stays well below the bound.
+  w.settings().time_step_safety = 0.1;
   w.initialise();
   const double e0 = w.kinetic_energy();
   int collisions_seen = 0, samples = 0;
@@ -70,7 +73,7 @@ TEST_P(GasEnergy, KineticEnergyConservedBetweenCollisions) {
   }
   EXPECT_GT(collisions_seen, 100);
   EXPECT_GT(samples, 10);
-  EXPECT_LT(worst, 2e-3) << "relative kinetic-energy drift";
+  EXPECT_LT(worst, 1e-3) << "relative kinetic-energy drift";
 }
 
 INSTANTIATE_TEST_SUITE_P(Normal, GasEnergy, ::testing::Values("hertz", "linear_dashpot"));

@@ -1,0 +1,7 @@
+material: test
+source: fixture
+recordings:
+  - id: triax-a
+    test: triaxial
+    conditions: {confining_stress_pa: 6250, gravity_m_s2: 9.81}
+    series: csv_columns.csv

@@ -1,0 +1,4 @@
+material: test
+source: fixture
+recording:
+  - id: typo-in-the-list-key

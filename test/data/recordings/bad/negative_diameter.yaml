@@ -1,0 +1,10 @@
+material: test
+source: fixture
+recordings:
+  - id: aor
+    test: angle_of_repose
+    conditions:
+      gravity_m_s2: 9.81
+      method: funnel
+      funnel_outlet_diameter_m: -0.01
+    measured: {angle_of_repose_deg: 40.9}

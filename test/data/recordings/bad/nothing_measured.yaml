@@ -1,0 +1,6 @@
+material: test
+source: fixture
+recordings:
+  - id: aor
+    test: angle_of_repose
+    conditions: {gravity_m_s2: 9.81}
