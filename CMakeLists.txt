@@ -56,6 +56,12 @@ target_include_directories(regolith_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src/
 target_link_libraries(regolith_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX yaml-cpp)
 target_compile_options(regolith_core PRIVATE ${REGOLITH_OPT_FLAGS} -Wall -Wextra -Wno-maybe-uninitialized)
 target_compile_definitions(regolith_core PUBLIC REGOLITH_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+# Whatever includes the core's Eigen headers must use the same instruction set: with AVX/AVX-512
+# Eigen allocates dynamic matrices with its own aligned malloc, and a consumer built without
+# -march=native frees them with std::free (heap corruption: "double free or corruption").
+if(REGOLITH_NATIVE)
+  target_compile_options(regolith_core INTERFACE -march=native)
+endif()
 set_target_properties(regolith_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # ---------------------------------------------------------------- ROS-free tools
@@ -119,9 +125,10 @@ if(REGOLITH_WITH_ROS)
   if(rostest_FOUND)
     foreach(rt ${REGOLITH_ROSTESTS})
       get_filename_component(rt_name ${rt} NAME_WE)
+      # No --text: with it rostest exits 0 whatever its tests report (its own warning says so).
       add_test(NAME rostest_${rt_name}
                COMMAND ${CMAKE_COMMAND} -E env ROS_HOME=${CMAKE_BINARY_DIR}/ros_home
-                       ${CMAKE_BINARY_DIR}/devel/env.sh rostest --text ${rt})
+                       ${CMAKE_BINARY_DIR}/devel/env.sh rostest ${rt})
     endforeach()
   endif()
 endif()

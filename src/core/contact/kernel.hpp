@@ -4,6 +4,10 @@
 // branches cost next to nothing in the pair loop.
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#if defined(__SSE2__)
+#include <immintrin.h>
+#endif
 
 #include "contact/contact_model.hpp"
 #include "world/types.hpp"
@@ -212,6 +216,318 @@ inline bool evaluate_contact(const ContactModel& cm, const PairCoeffs& pc, const
   out.tangential = ft;
   out.rolling_torque = mr;
   return true;
+}
+
+// ---- fast path of one composition, for the pair loop
+// normal hertz (any damping), tangential mindlin_history, rolling epsd2 or none, no adhesion:
+// evaluate_contact() written out on plain doubles, with the square roots shared between slots.
+// With a = sqrt(R* s): k_secant = K_H sqrt(s) = 4/3 E* a, k_t = 8 G* a, and q = sqrt(m* k_secant)
+// gives both dashpots (C_H s^1/4 = damping q; sqrt(k_t m*) = sqrt(6 G*/E*) q). Three square roots
+// and two divisions per contact instead of eight and four; results agree with evaluate_contact()
+// to rounding (test_fast_kernel).
+#if defined(__GNUC__)
+#define REGOLITH_ALWAYS_INLINE inline __attribute__((always_inline))
+#else
+#define REGOLITH_ALWAYS_INLINE inline
+#endif
+struct HertzMindlinCoeffs {
+  double kh = 0, damp = 0, kt = 0, gt = 0, mu = 0, mur = 0, kr = 0, pad = 0;
+  static HertzMindlinCoeffs from(const PairCoeffs& pc) {
+    HertzMindlinCoeffs c;
+    c.kh = 4.0 / 3.0 * pc.e_star;
+    c.damp = pc.damping;
+    c.kt = 8 * pc.g_star;
+    c.gt = -2 * std::sqrt(5.0 / 6.0) * pc.tangential_damping * std::sqrt(c.kt / c.kh);
+    c.mu = pc.friction;
+    c.mur = pc.rolling_friction;
+    c.kr = 2.25 * pc.rolling_friction * pc.rolling_friction;
+    return c;
+  }
+};
+
+inline bool hertz_mindlin_fast_path(const ContactModel& cm) {
+  return cm.normal == NormalModel::Hertz && cm.tangential == TangentialModel::MindlinHistory &&
+         (cm.rolling == RollingModel::None || cm.rolling == RollingModel::Epsd2) &&
+         cm.adhesion == AdhesionModel::None && cm.bond == BondModel::None;
+}
+
+namespace detail {
+REGOLITH_ALWAYS_INLINE void to_tangent_plane3(double* h, double nx, double ny, double nz) {
+  double x = h[0], y = h[1], z = h[2];
+  const double m2 = x * x + y * y + z * z;
+  if (m2 == 0.0) return;
+  const double dn = x * nx + y * ny + z * nz;
+  x -= dn * nx;
+  y -= dn * ny;
+  z -= dn * nz;
+  const double p2 = x * x + y * y + z * z;
+  if (p2 > 0.0) {
+    const double sc = std::sqrt(m2 / p2);
+    x *= sc;
+    y *= sc;
+    z *= sc;
+  }
+  h[0] = x;
+  h[1] = y;
+  h[2] = z;
+}
+}  // namespace detail
+
+struct PairForces {
+  double f[3];   // on i (j receives -f)
+  double ti[3];  // torque on i
+  double tj[3];  // torque on j
+};
+
+// d = x_i - x_j, dist2 = |d|^2; v, w: (predicted) velocities of i and j. ht, hr: tangential and
+// rolling history of the pair (hr unused without rolling). Returns false when not touching (the
+// caller clears the history).
+template <bool Rolling>
+REGOLITH_ALWAYS_INLINE bool hertz_mindlin_pair(const HertzMindlinCoeffs& c, double dx, double dy, double dz, double dist2,
+                               double ri, double rj, double mi, double mj, const double* vi, const double* wi,
+                               const double* vj, const double* wj, double dt, double* ht, double* hr,
+                               PairForces& o) {
+  const double dist = std::sqrt(dist2);
+  const double s = ri + rj - dist;
+  if (!(s > 0)) return false;
+  const double inv = 1.0 / dist;
+  const double nx = dx * inv, ny = dy * inv, nz = dz * inv;
+  // velocity of i's contact point relative to j's: v_i - v_j - (r_i w_i + r_j w_j) x n
+  const double cx = ri * wi[0] + rj * wj[0], cy = ri * wi[1] + rj * wj[1], cz = ri * wi[2] + rj * wj[2];
+  const double vx = vi[0] - vj[0] - (cy * nz - cz * ny);
+  const double vy = vi[1] - vj[1] - (cz * nx - cx * nz);
+  const double vz = vi[2] - vj[2] - (cx * ny - cy * nx);
+  const double R = ri * rj / (ri + rj);
+  const double m = mi * mj / (mi + mj);
+  const double vn = vx * nx + vy * ny + vz * nz;
+  // normal: K_H s^3/2 + C_H s^1/4 ds/dt with C_H = damping sqrt(m* K_H); a dashpot never pulls
+  const double a = std::sqrt(R * s);
+  const double ksec = c.kh * a;
+  const double q = std::sqrt(m * ksec);
+  const double fn = std::max(ksec * s - c.damp * q * vn, 0.0);
+  // tangential: incremental spring 8 G* a, dashpot -2 sqrt(5/6) eta_T sqrt(k_t m*), Coulomb cap
+  detail::to_tangent_plane3(ht, nx, ny, nz);
+  const double tx = vx - vn * nx, ty = vy - vn * ny, tz = vz - vn * nz;
+  const double kt = c.kt * a;
+  const double gt = c.gt * q;
+  double xx = ht[0] + dt * tx, xy = ht[1] + dt * ty, xz = ht[2] + dt * tz;
+  double fx = -kt * xx - gt * tx, fy = -kt * xy - gt * ty, fz = -kt * xz - gt * tz;
+  const double flim = c.mu * fn;
+  const double fm2 = fx * fx + fy * fy + fz * fz;
+  if (fm2 > flim * flim) {  // sliding: the spring that gives the capped force
+    const double sc = flim / std::sqrt(fm2);
+    fx *= sc;
+    fy *= sc;
+    fz *= sc;
+    const double ikt = 1.0 / kt;
+    xx = -(fx + gt * tx) * ikt;
+    xy = -(fy + gt * ty) * ikt;
+    xz = -(fz + gt * tz) * ikt;
+  }
+  ht[0] = xx;
+  ht[1] = xy;
+  ht[2] = xz;
+  // rolling (epsd2): spring 2.25 f_r^2 R*^2 k_secant, torque capped at f_r R* F_n
+  double mx = 0, my = 0, mz = 0;
+  if (Rolling && c.mur > 0) {
+    detail::to_tangent_plane3(hr, nx, ny, nz);
+    const double wx = wi[0] - wj[0], wy = wi[1] - wj[1], wz = wi[2] - wj[2];
+    const double wn = wx * nx + wy * ny + wz * nz;
+    const double kd = c.kr * ksec * R * R * dt;
+    mx = hr[0] - kd * (wx - wn * nx);
+    my = hr[1] - kd * (wy - wn * ny);
+    mz = hr[2] - kd * (wz - wn * nz);
+    const double lim = c.mur * R * fn;
+    const double mm2 = mx * mx + my * my + mz * mz;
+    if (mm2 > lim * lim) {
+      const double sc = lim / std::sqrt(mm2);
+      mx *= sc;
+      my *= sc;
+      mz *= sc;
+    }
+    hr[0] = mx;
+    hr[1] = my;
+    hr[2] = mz;
+  }
+  o.f[0] = fn * nx + fx;
+  o.f[1] = fn * ny + fy;
+  o.f[2] = fn * nz + fz;
+  const double qx = ny * fz - nz * fy, qy = nz * fx - nx * fz, qz = nx * fy - ny * fx;  // n x f_t
+  o.ti[0] = mx - ri * qx;
+  o.ti[1] = my - ri * qy;
+  o.ti[2] = mz - ri * qz;
+  o.tj[0] = -mx - rj * qx;
+  o.tj[1] = -my - rj * qy;
+  o.tj[2] = -mz - rj * qz;
+  return true;
+}
+
+// ---- the same law on a batch of contacts, several at once (SIMD)
+// The pair loop gathers touching candidates into a batch (structure of arrays), evaluates the
+// whole batch with hertz_mindlin_batch() and scatters the results. The arithmetic is that of
+// hertz_mindlin_pair() with branches turned into selects; lanes that turn out not touching
+// (touch = 0) leave garbage in their outputs and history and must be discarded by the caller.
+namespace simd {
+#if defined(__AVX512F__)
+constexpr int kWidth = 8;
+typedef double vd __attribute__((vector_size(64)));
+inline vd sqrt(vd x) { return reinterpret_cast<vd>(_mm512_sqrt_pd(reinterpret_cast<__m512d>(x))); }
+#elif defined(__AVX__)
+constexpr int kWidth = 4;
+typedef double vd __attribute__((vector_size(32)));
+inline vd sqrt(vd x) { return reinterpret_cast<vd>(_mm256_sqrt_pd(reinterpret_cast<__m256d>(x))); }
+#elif defined(__SSE2__)
+constexpr int kWidth = 2;
+typedef double vd __attribute__((vector_size(16)));
+inline vd sqrt(vd x) { return reinterpret_cast<vd>(_mm_sqrt_pd(reinterpret_cast<__m128d>(x))); }
+#else
+constexpr int kWidth = 1;
+typedef double vd;
+inline vd sqrt(vd x) { return std::sqrt(x); }
+#endif
+inline vd load(const double* p) {
+  vd v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+inline void store(double* p, const vd& v) { std::memcpy(p, &v, sizeof v); }
+inline vd splat(double x) { return vd{} + x; }
+template <class M>
+inline vd select(const M& m, const vd& a, const vd& b) { return m ? a : b; }
+}  // namespace simd
+
+struct alignas(64) HertzMindlinBatch {
+  static constexpr int kCapacity = 64;  // a multiple of every SIMD width
+  // inputs: d = x_i - x_j, |d|^2, radii, masses, v_i - v_j, r_i w_i + r_j w_j, w_i - w_j;
+  // tangential (ht) and rolling (hr) history, replaced by the updated history
+  alignas(64) double dx[kCapacity], dy[kCapacity], dz[kCapacity], d2[kCapacity];
+  alignas(64) double ri[kCapacity], rj[kCapacity], mi[kCapacity], mj[kCapacity];
+  alignas(64) double dvx[kCapacity], dvy[kCapacity], dvz[kCapacity];
+  alignas(64) double cwx[kCapacity], cwy[kCapacity], cwz[kCapacity];
+  alignas(64) double dwx[kCapacity], dwy[kCapacity], dwz[kCapacity];
+  alignas(64) double htx[kCapacity], hty[kCapacity], htz[kCapacity];
+  alignas(64) double hrx[kCapacity], hry[kCapacity], hrz[kCapacity];
+  // outputs: force on i, torques on i and j, 1 where touching (else 0)
+  alignas(64) double fx[kCapacity], fy[kCapacity], fz[kCapacity];
+  alignas(64) double tix[kCapacity], tiy[kCapacity], tiz[kCapacity];
+  alignas(64) double tjx[kCapacity], tjy[kCapacity], tjz[kCapacity];
+  alignas(64) double touch[kCapacity];
+  // Fills lanes [n, round up to the SIMD width) with a pair that does not touch.
+  int pad(int n) {
+    const int m = (n + simd::kWidth - 1) / simd::kWidth * simd::kWidth;
+    for (int l = n; l < m; ++l) {
+      dx[l] = 1; dy[l] = dz[l] = 0; d2[l] = 1; ri[l] = rj[l] = mi[l] = mj[l] = 1e-3;
+      dvx[l] = dvy[l] = dvz[l] = cwx[l] = cwy[l] = cwz[l] = dwx[l] = dwy[l] = dwz[l] = 0;
+      htx[l] = hty[l] = htz[l] = hrx[l] = hry[l] = hrz[l] = 0;
+    }
+    return m;
+  }
+};
+
+namespace detail {
+// to_tangent_plane3 on lanes: keep h in the plane normal to n with its magnitude
+inline void to_tangent_plane_v(simd::vd& x, simd::vd& y, simd::vd& z, const simd::vd& nx, const simd::vd& ny,
+                               const simd::vd& nz) {
+  using namespace simd;
+  const vd m2 = x * x + y * y + z * z;
+  const vd dn = x * nx + y * ny + z * nz;
+  const vd px = x - dn * nx, py = y - dn * ny, pz = z - dn * nz;
+  const vd p2 = px * px + py * py + pz * pz;
+  const vd zero = splat(0.0), one = splat(1.0);
+  const vd sc = select(p2 > zero, sqrt(m2 / select(p2 > zero, p2, one)), one);
+  const auto moved = m2 != zero;
+  x = select(moved, px * sc, x);
+  y = select(moved, py * sc, y);
+  z = select(moved, pz * sc, z);
+}
+}  // namespace detail
+
+template <bool Rolling>
+inline void hertz_mindlin_batch(const HertzMindlinCoeffs& c, HertzMindlinBatch& b, int n, double dt) {
+  using namespace simd;
+  const int m = b.pad(n);
+  const vd zero = splat(0.0), one = splat(1.0), vdt = splat(dt);
+  const vd kh = splat(c.kh), damp = splat(c.damp), ckt = splat(c.kt), cgt = splat(c.gt), mu = splat(c.mu);
+  const vd mur = splat(c.mur), ckr = splat(c.kr);
+  const bool rolling = Rolling && c.mur > 0;
+  for (int l = 0; l < m; l += kWidth) {
+    const vd dx = load(b.dx + l), dy = load(b.dy + l), dz = load(b.dz + l);
+    const vd ri = load(b.ri + l), rj = load(b.rj + l);
+    const vd dist = sqrt(load(b.d2 + l));
+    const vd s0 = ri + rj - dist;
+    const auto touch = s0 > zero;
+    const vd s = select(touch, s0, zero);
+    const vd inv = one / dist;
+    const vd nx = dx * inv, ny = dy * inv, nz = dz * inv;
+    const vd cx = load(b.cwx + l), cy = load(b.cwy + l), cz = load(b.cwz + l);
+    const vd vx = load(b.dvx + l) - (cy * nz - cz * ny);
+    const vd vy = load(b.dvy + l) - (cz * nx - cx * nz);
+    const vd vz = load(b.dvz + l) - (cx * ny - cy * nx);
+    const vd mi = load(b.mi + l), mj = load(b.mj + l);
+    const vd R = ri * rj / (ri + rj);
+    const vd meff = mi * mj / (mi + mj);
+    const vd vn = vx * nx + vy * ny + vz * nz;
+    const vd a = sqrt(R * s);
+    const vd ksec = kh * a;
+    const vd q = sqrt(meff * ksec);
+    const vd fn0 = ksec * s - damp * q * vn;
+    const vd fn = select(fn0 < zero, zero, fn0);
+    // tangential
+    vd hx = load(b.htx + l), hy = load(b.hty + l), hz = load(b.htz + l);
+    detail::to_tangent_plane_v(hx, hy, hz, nx, ny, nz);
+    const vd tx = vx - vn * nx, ty = vy - vn * ny, tz = vz - vn * nz;
+    const vd kt = ckt * a;
+    const vd gt = cgt * q;
+    vd xx = hx + vdt * tx, xy = hy + vdt * ty, xz = hz + vdt * tz;
+    vd fx = -kt * xx - gt * tx, fy = -kt * xy - gt * ty, fz = -kt * xz - gt * tz;
+    const vd flim = mu * fn;
+    const vd fm2 = fx * fx + fy * fy + fz * fz;
+    const auto slide = fm2 > flim * flim;
+    const vd sc = flim / sqrt(select(slide, fm2, one));
+    fx = select(slide, fx * sc, fx);
+    fy = select(slide, fy * sc, fy);
+    fz = select(slide, fz * sc, fz);
+    const vd ikt = one / select(touch, kt, one);
+    xx = select(slide, -(fx + gt * tx) * ikt, xx);
+    xy = select(slide, -(fy + gt * ty) * ikt, xy);
+    xz = select(slide, -(fz + gt * tz) * ikt, xz);
+    store(b.htx + l, xx);
+    store(b.hty + l, xy);
+    store(b.htz + l, xz);
+    // rolling (epsd2)
+    vd mx = zero, my = zero, mz = zero;
+    if (rolling) {
+      vd gx = load(b.hrx + l), gy = load(b.hry + l), gz = load(b.hrz + l);
+      detail::to_tangent_plane_v(gx, gy, gz, nx, ny, nz);
+      const vd wx = load(b.dwx + l), wy = load(b.dwy + l), wz = load(b.dwz + l);
+      const vd wn = wx * nx + wy * ny + wz * nz;
+      const vd kd = ckr * ksec * R * R * vdt;
+      mx = gx - kd * (wx - wn * nx);
+      my = gy - kd * (wy - wn * ny);
+      mz = gz - kd * (wz - wn * nz);
+      const vd lim = mur * R * fn;
+      const vd mm2 = mx * mx + my * my + mz * mz;
+      const auto cap = mm2 > lim * lim;
+      const vd rc = lim / sqrt(select(cap, mm2, one));
+      mx = select(cap, mx * rc, mx);
+      my = select(cap, my * rc, my);
+      mz = select(cap, mz * rc, mz);
+      store(b.hrx + l, mx);
+      store(b.hry + l, my);
+      store(b.hrz + l, mz);
+    }
+    store(b.fx + l, fn * nx + fx);
+    store(b.fy + l, fn * ny + fy);
+    store(b.fz + l, fn * nz + fz);
+    const vd qx = ny * fz - nz * fy, qy = nz * fx - nx * fz, qz = nx * fy - ny * fx;
+    store(b.tix + l, mx - ri * qx);
+    store(b.tiy + l, my - ri * qy);
+    store(b.tiz + l, mz - ri * qz);
+    store(b.tjx + l, -mx - rj * qx);
+    store(b.tjy + l, -my - rj * qy);
+    store(b.tjz + l, -mz - rj * qz);
+    store(b.touch + l, select(touch, one, zero));
+  }
 }
 
 }  // namespace regolith

@@ -39,6 +39,12 @@ const std::vector<SubModelInfo>& sub_model_registry() {
        {"adhesive_distance", "adhesive_force_fraction"}, 0, nullptr,
        "attraction f_adh K_nl delta_adh, fading linearly over the gap delta_adh (seed 001)"},
       {Slot::Bond, "none", int(BondModel::None), {}, 0, nullptr, "no bonds"},
+      // Bond parameters (stiffness per area, radius multiplier, strengths) live in
+      // ParallelBondParams, not in Interaction; the bond state is kept per bond, keyed by particle
+      // ids, by the ParallelBondModel force hook (the contact kernel itself adds nothing).
+      {Slot::Bond, "parallel_bond", int(BondModel::ParallelBond), {}, 0, nullptr,
+       "PFC linear parallel bond: k_n, k_s per area, R = lambda min(R_A, R_B), breaks at sigma_c or "
+       "tau_c = c - sigma tan(phi) (seed 002 eqs. 1-6); contact/parallel_bond.hpp"},
   };
   return table;
 }

@@ -35,7 +35,11 @@ class Wall {
   // Rigid motion by the prescribed velocities (about `origin`).
   virtual void advance(double dt);
 
-  Vec3 velocity_at(const Vec3& p) const { return velocity + angular_velocity.cross(p - origin); }
+  // Velocity of the wall surface at p. Virtual so that deforming walls (a cylinder whose radius
+  // changes) give the dashpots and friction the true surface velocity.
+  virtual Vec3 velocity_at(const Vec3& p) const {
+    return velocity + angular_velocity.cross(p - origin);
+  }
 
   std::string name;
   int material = 0;

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace regolith {
@@ -15,21 +16,81 @@ void NeighborList::configure(double skin, double gap, int history_stride, int th
   stride_ = history_stride;
   threads_ = std::max(threads, 1);
   x_build_.clear();
+  inner_valid_ = false;
 }
 
-bool NeighborList::update(const Particles& p, bool force) {
-  if (force || x_build_.size() != p.size()) {
-    build(p);
-    return true;
+void NeighborList::set_inner_margin(double margin) {
+  inner_margin_ = margin;
+  inner_valid_ = false;
+}
+
+double NeighborList::inner_margin() const {
+  const double m = inner_margin_ > 0 ? inner_margin_ : 0.2 * skin_;
+  return std::min(m, skin_);
+}
+
+double NeighborList::inner_rebuild_distance2() const {
+  const double m = inner_margin();
+  return m >= skin_ ? std::numeric_limits<double>::infinity() : 0.25 * m * m;
+}
+
+std::size_t NeighborList::inner_size() const {
+  std::size_t s = 0;
+  if (inner_valid_)
+    for (std::uint32_t c : inner_count_) s += c;
+  return s;
+}
+
+void NeighborList::build_inner(const Particles& p) {
+  const std::size_t n = p.size();
+  if (offset_.size() != n + 1) throw std::logic_error("neighbor: inner list before the list");
+  inner_.resize(partner_.size());
+  inner_count_.resize(n);
+  x_inner_ = p.x;
+  const double margin = inner_margin();
+  const bool all = margin >= skin_;
+  const long ln = long(n);
+  const std::size_t st = std::size_t(stride_);
+#pragma omp parallel for num_threads(threads_) schedule(static)
+  for (long li = 0; li < ln; ++li) {
+    const std::size_t i = std::size_t(li);
+    const Vec3 xi = p.x[i];
+    const double ri = p.radius[i] + gap_ + margin;
+    std::uint32_t m = 0;
+    InnerPair* row = inner_.data() + offset_[i];
+    for (std::uint32_t k = offset_[i]; k < offset_[i + 1]; ++k) {
+      const std::uint32_t j = partner_[k];
+      const double cut = ri + p.radius[j];
+      if (all || (p.x[j] - xi).squaredNorm() < cut * cut) {
+        row[m++] = {k, j};
+      } else if (active_[k]) {  // apart by more than the reach: the contact is over
+        std::fill_n(history_.data() + k * st, st, 0.0);
+        active_[k] = 0;
+      }
+    }
+    inner_count_[i] = m;
   }
-  const double lim2 = 0.25 * skin_ * skin_;
+  inner_valid_ = true;
+  ++inner_builds_;
+}
+
+bool NeighborList::needs_build(const Particles& p) const {
+  if (x_build_.size() != p.size() || offset_.size() != p.size() + 1) return true;
+  const double lim2 = rebuild_distance2();
   const long n = static_cast<long>(p.size());
   int moved = 0;
 #pragma omp parallel for num_threads(threads_) reduction(| : moved) schedule(static)
   for (long i = 0; i < n; ++i)
     if ((p.x[i] - x_build_[i]).squaredNorm() > lim2) moved = 1;
-  if (moved) build(p);
-  return moved;
+  return moved != 0;
+}
+
+bool NeighborList::update(const Particles& p, bool force) {
+  if (force || needs_build(p)) {
+    build(p);
+    return true;
+  }
+  return false;
 }
 
 void NeighborList::build(const Particles& p) {
@@ -46,8 +107,10 @@ void NeighborList::build(const Particles& p) {
     offset_ = new_offset;
     partner_.clear();
     history_.clear();
+    active_.clear();
     x_build_ = p.x;
     ++builds_;
+    inner_valid_ = false;
     return;
   }
   // Cells no smaller than the largest cut-off; coarsened if a few stray particles would make
@@ -87,6 +150,7 @@ void NeighborList::build(const Particles& p) {
     const Vec3 xi = p.x[i];
     const double ri = p.radius[i];
     const int bi = p.body[i];
+    const std::uint64_t idi = p.id[i];
     for (int dz = -1; dz <= 1; ++dz) {
       const int z = cz + dz;
       if (z < 0 || z >= nc.z()) continue;
@@ -99,7 +163,9 @@ void NeighborList::build(const Particles& p) {
           const std::size_t cc = (std::size_t(z) * nc.y() + y) * nc.x() + x;
           for (std::uint32_t k = cell_start_[cc]; k < cell_start_[cc + 1]; ++k) {
             const std::uint32_t j = cell_items_[k];
-            if (j <= i) continue;
+            // listed in the row of the smaller id (index breaks ties of duplicate ids)
+            const std::uint64_t idj = p.id[j];
+            if (idj < idi || (idj == idi && j <= i)) continue;
             if (bi >= 0 && p.body[j] == bi) continue;
             const double cut = ri + p.radius[j] + extra;
             if ((p.x[j] - xi).squaredNorm() < cut * cut) fn(j);
@@ -119,22 +185,29 @@ void NeighborList::build(const Particles& p) {
   new_partner.resize(new_offset[n]);
   const std::size_t npairs = new_offset[n];
   std::vector<double> new_history(npairs * std::size_t(stride_), 0.0);
-  const bool carry = offset_.size() == n + 1 && stride_ > 0;
+  std::vector<std::uint8_t> new_active(npairs, 0);
+  const bool carry = offset_.size() == n + 1 && stride_ > 0 && active_.size() == partner_.size();
+  const std::uint64_t* id = p.id.data();
+  auto before = [id](std::uint32_t a, std::uint32_t b) { return id[a] < id[b] || (id[a] == id[b] && a < b); };
 #pragma omp parallel for num_threads(threads_) schedule(static)
   for (long i = 0; i < ln; ++i) {
     std::uint32_t* row = new_partner.data() + new_offset[i];
     std::uint32_t m = 0;
     visit(std::size_t(i), [&](std::uint32_t j) { row[m++] = j; });
-    std::sort(row, row + m);
+    std::sort(row, row + m, before);
     if (!carry) continue;
-    // Merge with the old sorted row to carry the history of pairs that stay listed.
+    // Merge with the old row (sorted by partner id too) to carry the history of pairs that stay
+    // listed; only pairs flagged active can hold non-zero history.
     std::uint32_t a = offset_[i], ae = offset_[i + 1], b = 0;
     while (a < ae && b < m) {
-      if (partner_[a] < row[b]) ++a;
-      else if (partner_[a] > row[b]) ++b;
+      if (!active_[a]) { ++a; continue; }
+      const std::uint32_t pa = partner_[a];
+      if (before(pa, row[b])) ++a;
+      else if (before(row[b], pa)) ++b;
       else {
-        std::copy_n(history_.data() + std::size_t(a) * stride_, stride_,
-                    new_history.data() + (std::size_t(new_offset[i]) + b) * stride_);
+        const std::size_t k = std::size_t(new_offset[i]) + b;
+        std::copy_n(history_.data() + std::size_t(a) * stride_, stride_, new_history.data() + k * stride_);
+        new_active[k] = 1;
         ++a;
         ++b;
       }
@@ -143,8 +216,10 @@ void NeighborList::build(const Particles& p) {
   offset_.swap(new_offset);
   partner_.swap(new_partner);
   history_.swap(new_history);
+  active_.swap(new_active);
   x_build_ = p.x;
   ++builds_;
+  inner_valid_ = false;
 }
 
 void NeighborList::restore(const State& s) {
@@ -153,12 +228,19 @@ void NeighborList::restore(const State& s) {
   partner_ = s.partner;
   history_ = s.history;
   builds_ = s.builds;
+  inner_valid_ = false;
+  active_.assign(partner_.size(), 0);
+  if (stride_ > 0 && history_.size() >= partner_.size() * std::size_t(stride_))
+    for (std::size_t k = 0; k < partner_.size(); ++k)
+      active_[k] = std::any_of(history_.begin() + k * stride_, history_.begin() + (k + 1) * stride_,
+                               [](double v) { return v != 0.0; });
 }
 
 void NeighborList::renumber(const std::vector<long>& new_index) {
   if (offset_.size() != new_index.size() + 1) return;  // no list yet
   std::vector<std::uint32_t> off{0}, part;
   std::vector<double> hist;
+  std::vector<std::uint8_t> act;
   std::vector<Vec3> xb;
   for (std::size_t i = 0; i < new_index.size(); ++i) {
     if (new_index[i] < 0) continue;
@@ -168,6 +250,7 @@ void NeighborList::renumber(const std::vector<long>& new_index) {
       part.push_back(std::uint32_t(j));
       hist.insert(hist.end(), history_.begin() + std::size_t(k) * stride_,
                   history_.begin() + std::size_t(k + 1) * stride_);
+      act.push_back(k < active_.size() ? active_[k] : 1);
     }
     off.push_back(std::uint32_t(part.size()));
     if (i < x_build_.size()) xb.push_back(x_build_[i]);
@@ -175,12 +258,48 @@ void NeighborList::renumber(const std::vector<long>& new_index) {
   offset_.swap(off);
   partner_.swap(part);
   history_.swap(hist);
+  active_.swap(act);
   x_build_.swap(xb);
+  inner_valid_ = false;
+}
+
+void NeighborList::permute(const std::vector<std::uint32_t>& order) {
+  const std::size_t n = order.size();
+  if (offset_.size() != n + 1) return;  // no list for these particles
+  std::vector<std::uint32_t> inv(n);
+  for (std::size_t k = 0; k < n; ++k) inv[order[k]] = std::uint32_t(k);
+  std::vector<std::uint32_t> off(n + 1, 0), part(partner_.size());
+  std::vector<double> hist(history_.size());
+  std::vector<std::uint8_t> act(partner_.size());
+  for (std::size_t k = 0; k < n; ++k) off[k + 1] = off[k] + (offset_[order[k] + 1] - offset_[order[k]]);
+  const long ln = long(n);
+  const std::size_t st = std::size_t(stride_);
+#pragma omp parallel for num_threads(threads_) schedule(static)
+  for (long k = 0; k < ln; ++k) {
+    const std::uint32_t o = order[k];
+    std::uint32_t dst = off[k];
+    for (std::uint32_t a = offset_[o]; a < offset_[o + 1]; ++a, ++dst) {
+      part[dst] = inv[partner_[a]];  // the partner's id, hence the row order, is unchanged
+      act[dst] = active_.empty() ? 1 : active_[a];
+      std::copy_n(history_.data() + a * st, st, hist.data() + dst * st);
+    }
+  }
+  offset_.swap(off);
+  partner_.swap(part);
+  history_.swap(hist);
+  active_.swap(act);
+  if (x_build_.size() == n) {
+    std::vector<Vec3> xb(n);
+    for (std::size_t k = 0; k < n; ++k) xb[k] = x_build_[order[k]];
+    x_build_.swap(xb);
+  }
+  inner_valid_ = false;
 }
 
 std::size_t NeighborList::memory_bytes() const {
   return x_build_.capacity() * sizeof(Vec3) + offset_.capacity() * 4 + partner_.capacity() * 4 +
-         history_.capacity() * 8 + (cell_start_.capacity() + cell_items_.capacity() + cell_of_.capacity()) * 4;
+         history_.capacity() * 8 + active_.capacity() + inner_.capacity() * sizeof(InnerPair) +
+         inner_count_.capacity() * 4 + x_inner_.capacity() * sizeof(Vec3) + (cell_start_.capacity() + cell_items_.capacity() + cell_of_.capacity()) * 4;
 }
 
 }  // namespace regolith

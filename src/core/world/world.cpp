@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <type_traits>
 
 #include "contact/kernel.hpp"
 
@@ -95,224 +96,663 @@ void World::initialise() {
   nlist_.configure(skin, gap_, model_.layout().stride, settings_.threads);
   nlist_.build(p_);
   initialised_ = true;
-  v_pred_ = p_.v;
-  w_pred_ = p_.w;
-  compute_forces();
+  refresh_packed();  // the first forces see the current velocities
+  partition_builds_ = ~std::uint64_t(0);
+  compute_forces(false);
+  for (auto& hook : hooks_) hook->add_forces(*this, 0.0);  // re-apply their state, no increment
 }
 
-void World::compute_forces() {
-  pair_forces();
-  wall_forces();
-  const long n = long(p_.size());
-  const Vec3 g = settings_.gravity;
-#pragma omp parallel for num_threads(settings_.threads) schedule(static)
-  for (long i = 0; i < n; ++i)
-    if (p_.body[i] < 0) p_.f[i] += p_.mass[i] * g;
-}
+namespace {
 
-void World::pair_forces() {
-  const int T = settings_.threads;
-  const std::size_t n = p_.size();
-  if (int(thread_f_.size()) != T) {
-    thread_f_.assign(T, {});
-    thread_t_.assign(T, {});
-    thread_c_.assign(T, {});
-  }
-  const auto& off = nlist_.offsets();
-  const auto& part = nlist_.partners();
-  const ContactModel& cm = model_;
-  const double dt = dt_;
-  const bool klin = need_k_lin_;
-  std::size_t touching = 0;
-#pragma omp parallel num_threads(T) reduction(+ : touching)
-  {
-    const int tid = omp_get_thread_num();
-    Vec3* F;
-    Vec3* M;
-    int* C;
-    if (tid == 0) {
-      F = p_.f.data();
-      M = p_.t.data();
-      C = p_.contacts.data();
-    } else {
-      thread_f_[tid].resize(n);
-      thread_t_[tid].resize(n);
-      thread_c_[tid].resize(n);
-      F = thread_f_[tid].data();
-      M = thread_t_[tid].data();
-      C = thread_c_[tid].data();
-    }
-    std::fill_n(F, n, Vec3::Zero());
-    std::fill_n(M, n, Vec3::Zero());
-    std::fill_n(C, n, 0);
-#pragma omp barrier
+// What one pair contributes: force on i (j gets -f), torques on i and on j, touching or not.
+struct PairOut {
+  double f[3], ti[3], tj[3];
+  int touch;
+};
+
+// Any composition: the slot kernel of contact/kernel.hpp.
+struct GenericLaw {
+  const ContactModel* cm;
+  const int* mat;
+  const double* k_self;
+  bool klin;
+  double dt, gap;
+  template <class P, class K>
+  inline bool eval(std::size_t i, std::size_t j, const P& pi, const P& pj, const K& ki, const K& kj, double dx,
+                   double dy, double dz, double dist2, double* h, PairOut& o) const {
     ContactGeometry g;
     ContactResult res;
-#pragma omp for schedule(static) nowait
-    for (long li = 0; li < long(n); ++li) {
-      const std::size_t i = std::size_t(li);
-      const Vec3 xi = p_.x[i], vi = v_pred_[i], wi = w_pred_[i];
-      const double ri = p_.radius[i], mi = p_.mass[i];
-      const int mati = p_.material[i];
-      for (std::uint32_t k = off[i]; k < off[i + 1]; ++k) {
-        const std::uint32_t j = part[k];
-        const Vec3 d = xi - p_.x[j];
-        const double rj = p_.radius[j];
-        const double dist2 = d.squaredNorm();
-        const double reach = ri + rj + gap_;
-        double* h = nlist_.history(k);
-        if (dist2 >= reach * reach) {
-          if (cm.layout().stride) std::fill_n(h, cm.layout().stride, 0.0);
-          continue;
-        }
-        const double dist = std::sqrt(dist2);
-        g.n = d / dist;
-        g.overlap = ri + rj - dist;
-        g.vrel = vi - v_pred_[j] - (ri * wi + rj * w_pred_[j]).cross(g.n);
-        g.wrel = wi - w_pred_[j];
-        g.r_eff = ri * rj / (ri + rj);
-        const double mj = p_.mass[j];
-        g.m_eff = mi * mj / (mi + mj);
-        if (klin) g.k_lin = k_self_[i] * k_self_[j] / (k_self_[i] + k_self_[j]);
-        const PairCoeffs& pc = cm.pair(mati, p_.material[j]);
-        if (!evaluate_contact(cm, pc, g, dt, h, res)) {
-          if (cm.layout().stride) std::fill_n(h, cm.layout().stride, 0.0);
-          continue;
-        }
-        F[i] += res.force;
-        F[j] -= res.force;
-        const Vec3 tq = g.n.cross(res.tangential);
-        M[i] += res.rolling_torque - ri * tq;
-        M[j] += -res.rolling_torque - rj * tq;
-        if (g.overlap > 0) {
-          ++C[i];
-          ++C[j];
-          ++touching;
-        }
-      }
+    const double dist = std::sqrt(dist2);
+    const double ri = pi.r, rj = pj.r;
+    g.n = Vec3(dx, dy, dz) / dist;
+    g.overlap = ri + rj - dist;
+    const Vec3 vi(ki.v[0], ki.v[1], ki.v[2]), vj(kj.v[0], kj.v[1], kj.v[2]);
+    const Vec3 wi(ki.w[0], ki.w[1], ki.w[2]), wj(kj.w[0], kj.w[1], kj.w[2]);
+    g.vrel = vi - vj - (ri * wi + rj * wj).cross(g.n);
+    g.wrel = wi - wj;
+    g.r_eff = ri * rj / (ri + rj);
+    g.m_eff = ki.m * kj.m / (ki.m + kj.m);
+    if (klin) g.k_lin = k_self[i] * k_self[j] / (k_self[i] + k_self[j]);
+    const PairCoeffs& pc = cm->pair(mat[i], mat[j]);
+    if (!evaluate_contact(*cm, pc, g, dt, h, res)) return false;
+    const Vec3 tq = g.n.cross(res.tangential);
+    const Vec3 ti = res.rolling_torque - ri * tq, tj = -res.rolling_torque - rj * tq;
+    for (int c = 0; c < 3; ++c) {
+      o.f[c] = res.force[c];
+      o.ti[c] = ti[c];
+      o.tj[c] = tj[c];
     }
-#pragma omp barrier
-    if (T > 1) {
-#pragma omp for schedule(static)
-      for (long li = 0; li < long(n); ++li) {
-        for (int t = 1; t < T; ++t) {
-          p_.f[li] += thread_f_[t][li];
-          p_.t[li] += thread_t_[t][li];
-          p_.contacts[li] += thread_c_[t][li];
-        }
-      }
-    }
+    o.touch = g.overlap > 0;
+    return true;
   }
-  touching_ = touching;
+};
+
+// Hertz + dashpot + mindlin_history (+ epsd2): hertz_mindlin_pair() of contact/kernel.hpp.
+template <bool Rolling, bool OneMaterial>
+struct HertzMindlinLaw {
+  const HertzMindlinCoeffs* coeffs;
+  int nmat;
+  const int* mat;
+  double dt;
+  int lt, lr;  // history offsets of the tangential and rolling slots
+  static constexpr double gap = 0;
+  template <class P, class K>
+  inline bool eval(std::size_t i, std::size_t j, const P& pi, const P& pj, const K& ki, const K& kj, double dx,
+                   double dy, double dz, double dist2, double* h, PairOut& o) const {
+    const HertzMindlinCoeffs& c = OneMaterial ? coeffs[0] : coeffs[std::size_t(mat[i]) * nmat + mat[j]];
+    PairForces r;
+    if (!hertz_mindlin_pair<Rolling>(c, dx, dy, dz, dist2, pi.r, pj.r, ki.m, kj.m, ki.v, ki.w, kj.v, kj.w, dt,
+                                     h + lt, h + (Rolling ? lr : 0), r))
+      return false;
+    for (int k = 0; k < 3; ++k) {
+      o.f[k] = r.f[k];
+      o.ti[k] = r.ti[k];
+      o.tj[k] = r.tj[k];
+    }
+    o.touch = 1;
+    return true;
+  }
+};
+
+inline void add3(Vec3& a, const double* b) {
+  a[0] += b[0];
+  a[1] += b[1];
+  a[2] += b[2];
+}
+inline void sub3(Vec3& a, const double* b) {
+  a[0] -= b[0];
+  a[1] -= b[1];
+  a[2] -= b[2];
 }
 
-void World::wall_forces() {
+}  // namespace
+
+void World::refresh_packed() {
+  const long n = long(p_.size());
+  pos_.resize(n);
+  kin_.resize(n);
+#pragma omp parallel for num_threads(settings_.threads) schedule(static)
+  for (long i = 0; i < n; ++i) {
+    pos_[i] = {p_.x[i].x(), p_.x[i].y(), p_.x[i].z(), p_.radius[i]};
+    Kin& k = kin_[i];
+    for (int c = 0; c < 3; ++c) {
+      k.v[c] = p_.v[i][c];
+      k.w[c] = p_.w[i][c];
+    }
+    k.m = p_.mass[i];
+    k.pad = 0;
+  }
+}
+
+// Rows of each thread: contiguous, balanced by pairs plus a per-particle share (walls,
+// integration); the window of foreign partners each thread must buffer.
+void World::prepare_partition() {
+  const int T = settings_.threads;
+  const long n = long(p_.size());
+  if (int(row_bounds_.size()) == T + 1 && row_bounds_.back() == n && int(tbuf_.size()) == T &&
+      partition_builds_ == nlist_.builds())
+    return;
+  const auto& off = nlist_.offsets();
+  const auto& part = nlist_.partners();
+  row_bounds_.assign(T + 1, 0);
+  row_bounds_[T] = n;
+  const double total = double(off[n]) + 2.0 * double(n);
+  for (int t = 1; t < T; ++t) {
+    const double target = total * t / T;
+    long lo = row_bounds_[t - 1], hi = n;  // first row i with off[i] + 2 i >= target
+    while (lo < hi) {
+      const long mid = (lo + hi) / 2;
+      if (double(off[mid]) + 2.0 * double(mid) < target) lo = mid + 1;
+      else hi = mid;
+    }
+    row_bounds_[t] = lo;
+  }
+  tbuf_.resize(T);
+#pragma omp parallel num_threads(T)
+  {
+    const int tid = omp_get_thread_num();
+    const long lo = row_bounds_[tid], hi = row_bounds_[tid + 1];
+    long a = n, b = -1;
+    if (T > 1)
+      for (std::uint32_t k = off[lo]; k < off[hi]; ++k) {
+        const long j = long(part[k]);
+        if (j < lo || j >= hi) {
+          a = std::min(a, j);
+          b = std::max(b, j);
+        }
+      }
+    ThreadBuffer& tb = tbuf_[tid];
+    tb.lo = b >= a ? a : 0;
+    tb.hi = b >= a ? b + 1 : 0;
+    tb.f.resize(std::size_t(tb.hi - tb.lo));
+    tb.t.resize(std::size_t(tb.hi - tb.lo));
+    tb.c.resize(std::size_t(tb.hi - tb.lo));
+  }
+  partition_builds_ = nlist_.builds();
+}
+
+template <class Law>
+std::size_t World::pair_rows(const Law& law, long lo, long hi, int tid) {
+  const std::uint32_t* off = nlist_.offsets().data();
+  double* hist = nlist_.history_data();
+  std::uint8_t* act = nlist_.active_data();
+  const std::size_t stride = std::size_t(nlist_.stride());
+  const PosRad* pos = pos_.data();
+  const Kin* kin = kin_.data();
+  Vec3* F = p_.f.data();
+  Vec3* M = p_.t.data();
+  int* C = p_.contacts.data();
+  ThreadBuffer& tb = tbuf_[tid];
+  const std::size_t span = std::size_t(hi - lo);
+  std::size_t touching = 0;
+  PairOut o;
+  const NeighborList::InnerPair* inner = nlist_.inner_pairs();
+  const std::uint32_t* count = nlist_.inner_counts();
+  for (long li = lo; li < hi; ++li) {
+    const std::size_t i = std::size_t(li);
+    const PosRad pi = pos[i];
+    const Kin& ki = kin[i];
+    double fi[3] = {0, 0, 0}, ti[3] = {0, 0, 0};
+    int ci = 0;
+    const NeighborList::InnerPair* e = inner + off[i];
+    const NeighborList::InnerPair* eend = e + count[i];
+    for (; e != eend; ++e) {
+      const std::size_t k = e->k, j = e->j;
+      const PosRad& pj = pos[j];
+      const double dx = pi.x - pj.x, dy = pi.y - pj.y, dz = pi.z - pj.z;
+      const double dist2 = dx * dx + dy * dy + dz * dz;
+      const double reach = pi.r + pj.r + law.gap;
+      double* h = hist + k * stride;
+      if (dist2 >= reach * reach || !law.eval(i, j, pi, pj, ki, kin[j], dx, dy, dz, dist2, h, o)) {
+        if (act[k]) {  // separated: forget the history
+          std::fill_n(h, stride, 0.0);
+          act[k] = 0;
+        }
+        continue;
+      }
+      act[k] = 1;
+      for (int c = 0; c < 3; ++c) {
+        fi[c] += o.f[c];
+        ti[c] += o.ti[c];
+      }
+      ci += o.touch;
+      if (j - std::size_t(lo) < span) {
+        sub3(F[j], o.f);
+        add3(M[j], o.tj);
+        C[j] += o.touch;
+      } else {
+        const std::size_t b = j - std::size_t(tb.lo);
+        sub3(tb.f[b], o.f);
+        add3(tb.t[b], o.tj);
+        tb.c[b] += o.touch;
+      }
+    }
+    add3(F[i], fi);
+    add3(M[i], ti);
+    C[i] += ci;
+    touching += std::size_t(ci);
+  }
+  return touching;
+}
+
+// The Hertz-Mindlin fast path for one material, evaluated in SIMD batches: the rows are screened
+// pair by pair, touching candidates are gathered into a HertzMindlinBatch, and each full batch is
+// evaluated at once (hertz_mindlin_batch) and scattered into forces, torques and history in the
+// order it was gathered.
+template <bool Rolling>
+std::size_t World::pair_rows_batched(long lo, long hi, int tid) {
+  constexpr int kCap = HertzMindlinBatch::kCapacity;
+  const std::uint32_t* off = nlist_.offsets().data();
+  double* hist = nlist_.history_data();
+  std::uint8_t* act = nlist_.active_data();
+  const std::size_t stride = std::size_t(nlist_.stride());
+  const int lt = model_.layout().tangential, lr = model_.layout().rolling;
+  const PosRad* pos = pos_.data();
+  const Kin* kin = kin_.data();
+  Vec3* F = p_.f.data();
+  Vec3* M = p_.t.data();
+  int* C = p_.contacts.data();
+  ThreadBuffer& tb = tbuf_[tid];
+  const std::size_t span = std::size_t(hi - lo);
+  const HertzMindlinCoeffs c = fast_coeffs_[0];
+  const bool rolling = Rolling && c.mur > 0;
+  const double dt = dt_;
+  static thread_local HertzMindlinBatch b;
+  std::uint32_t bi[kCap], bj[kCap], bk[kCap];
+  int nb = 0;
+  std::size_t touching = 0;
+  auto flush = [&]() {
+    hertz_mindlin_batch<Rolling>(c, b, nb, dt);
+    for (int l = 0; l < nb; ++l) {
+      const std::size_t i = bi[l], j = bj[l], k = bk[l];
+      double* h = hist + k * stride;
+      if (b.touch[l] == 0) {  // not touching after all (rounding at the rim): as a separated pair
+        if (act[k]) {
+          std::fill_n(h, stride, 0.0);
+          act[k] = 0;
+        }
+        continue;
+      }
+      h[lt] = b.htx[l];
+      h[lt + 1] = b.hty[l];
+      h[lt + 2] = b.htz[l];
+      if (rolling) {
+        h[lr] = b.hrx[l];
+        h[lr + 1] = b.hry[l];
+        h[lr + 2] = b.hrz[l];
+      }
+      act[k] = 1;
+      Vec3& fi = F[i];
+      Vec3& ti = M[i];
+      fi[0] += b.fx[l];
+      fi[1] += b.fy[l];
+      fi[2] += b.fz[l];
+      ti[0] += b.tix[l];
+      ti[1] += b.tiy[l];
+      ti[2] += b.tiz[l];
+      ++C[i];
+      const bool own = j - std::size_t(lo) < span;
+      Vec3& fj = own ? F[j] : tb.f[j - std::size_t(tb.lo)];
+      Vec3& tj = own ? M[j] : tb.t[j - std::size_t(tb.lo)];
+      fj[0] -= b.fx[l];
+      fj[1] -= b.fy[l];
+      fj[2] -= b.fz[l];
+      tj[0] += b.tjx[l];
+      tj[1] += b.tjy[l];
+      tj[2] += b.tjz[l];
+      ++(own ? C[j] : tb.c[j - std::size_t(tb.lo)]);
+      ++touching;
+    }
+    nb = 0;
+  };
+  const NeighborList::InnerPair* inner = nlist_.inner_pairs();
+  const std::uint32_t* count = nlist_.inner_counts();
+  for (long li = lo; li < hi; ++li) {
+    const std::size_t i = std::size_t(li);
+    const PosRad pi = pos[i];
+    const Kin& ki = kin[i];
+    const NeighborList::InnerPair* e = inner + off[i];
+    const NeighborList::InnerPair* eend = e + count[i];
+    for (; e != eend; ++e) {
+      const std::size_t k = e->k, j = e->j;
+      const PosRad& pj = pos[j];
+      const double dx = pi.x - pj.x, dy = pi.y - pj.y, dz = pi.z - pj.z;
+      const double dist2 = dx * dx + dy * dy + dz * dz;
+      const double reach = pi.r + pj.r;
+      if (dist2 >= reach * reach) {
+        if (act[k]) {  // separated: forget the history
+          std::fill_n(hist + k * stride, stride, 0.0);
+          act[k] = 0;
+        }
+        continue;
+      }
+      const Kin& kj = kin[j];
+      const double* h = hist + k * stride;
+      b.dx[nb] = dx;
+      b.dy[nb] = dy;
+      b.dz[nb] = dz;
+      b.d2[nb] = dist2;
+      b.ri[nb] = pi.r;
+      b.rj[nb] = pj.r;
+      b.mi[nb] = ki.m;
+      b.mj[nb] = kj.m;
+      b.dvx[nb] = ki.v[0] - kj.v[0];
+      b.dvy[nb] = ki.v[1] - kj.v[1];
+      b.dvz[nb] = ki.v[2] - kj.v[2];
+      b.cwx[nb] = pi.r * ki.w[0] + pj.r * kj.w[0];
+      b.cwy[nb] = pi.r * ki.w[1] + pj.r * kj.w[1];
+      b.cwz[nb] = pi.r * ki.w[2] + pj.r * kj.w[2];
+      b.dwx[nb] = ki.w[0] - kj.w[0];
+      b.dwy[nb] = ki.w[1] - kj.w[1];
+      b.dwz[nb] = ki.w[2] - kj.w[2];
+      b.htx[nb] = h[lt];
+      b.hty[nb] = h[lt + 1];
+      b.htz[nb] = h[lt + 2];
+      if (rolling) {
+        b.hrx[nb] = h[lr];
+        b.hry[nb] = h[lr + 1];
+        b.hrz[nb] = h[lr + 2];
+      }
+      bi[nb] = std::uint32_t(i);
+      bj[nb] = std::uint32_t(j);
+      bk[nb] = std::uint32_t(k);
+      if (++nb == kCap) flush();
+    }
+  }
+  if (nb) flush();
+  return touching;
+}
+
+void World::wall_forces_range(long lo, long hi, int tid, const WallPlaneScreen* planes) {
+  const std::size_t nw = walls_.size();
+  if (nw == 0) return;
+  const ContactModel& cm = model_;
+  const int stride = cm.layout().stride;
+  const double dt = dt_;
+  static thread_local std::vector<WallContactPoint> pts;
+  static thread_local std::vector<WallContactState> next;
+  ContactGeometry g;
+  ContactResult res;
+  Vec3* wf = wall_f_.data() + std::size_t(tid) * nw;
+  Vec3* wt = wall_t_.data() + std::size_t(tid) * nw;
+  // PlaneWall::find_contacts' own test, inline: most particles are far from every plane
+  auto beyond = [&](const WallPlaneScreen& ps, const Vec3& x, double r) {
+    const double d = (x.x() - ps.px) * ps.nx + (x.y() - ps.py) * ps.ny + (x.z() - ps.pz) * ps.nz;
+    return d - r >= gap_ || d < -r;
+  };
+  for (long li = lo; li < hi; ++li) {
+    const std::size_t i = std::size_t(li);
+    auto& hist = wall_hist_[i];
+    if (hist.empty()) {  // no history to carry or drop: skip the particle if no wall can reach it
+      bool reach = false;
+      for (std::size_t k = 0; k < nw && !reach; ++k)
+        reach = walls_[k]->enabled && (!planes[k].plane || !beyond(planes[k], p_.x[i], p_.radius[i]));
+      if (!reach) continue;
+    }
+    const Vec3 xi = p_.x[i];
+    const double ri = p_.radius[i];
+    const Kin& ki = kin_[i];
+    const Vec3 vi(ki.v[0], ki.v[1], ki.v[2]), wi(ki.w[0], ki.w[1], ki.w[2]);
+    next.clear();
+    for (std::size_t wi_ = 0; wi_ < nw; ++wi_) {
+      const Wall& wall = *walls_[wi_];
+      if (!wall.enabled) continue;
+      if (planes[wi_].plane && beyond(planes[wi_], xi, ri)) continue;
+      pts.clear();
+      wall.find_contacts(xi, ri, gap_, pts);
+      for (const auto& c : pts) {
+        WallContactState st{int(wi_), c.feature, {}};
+        st.h.fill(0.0);
+        for (const auto& old : hist)
+          if (old.wall == int(wi_) && old.feature == c.feature) { st.h = old.h; break; }
+        g.n = c.normal;
+        g.overlap = ri - c.distance;
+        const Vec3 cp = xi - ri * g.n;
+        g.vrel = vi - ri * wi.cross(g.n) - wall.velocity_at(cp);
+        g.wrel = wi - wall.angular_velocity;
+        g.r_eff = ri;
+        g.m_eff = ki.m;
+        if (need_k_lin_) {
+          const double kw = materials_.material(wall.material).youngs_modulus * 2 * ri;
+          g.k_lin = k_self_[i] * kw / (k_self_[i] + kw);
+        }
+        const PairCoeffs& pc = cm.pair(p_.material[i], wall.material);
+        if (!evaluate_contact(cm, pc, g, dt, st.h.data(), res)) continue;
+        p_.f[i] += res.force;
+        const Vec3 tq = -ri * g.n.cross(res.tangential);
+        p_.t[i] += res.rolling_torque + tq;
+        if (g.overlap > 0) ++p_.contacts[i];
+        wf[wi_] -= res.force;
+        wt[wi_] += (cp - wall.origin).cross(-res.force) - res.rolling_torque;
+        if (stride) next.push_back(st);
+      }
+    }
+    if (!hist.empty() || !next.empty()) hist.swap(next);
+  }
+}
+
+void World::compute_forces(bool kick) {
+  const int T = settings_.threads;
+  const long n = long(p_.size());
+  if (long(pos_.size()) != n || long(kin_.size()) != n) refresh_packed();
+  if (!nlist_.inner_valid()) nlist_.build_inner(p_);
+  prepare_partition();
+  const std::size_t nw = walls_.size();
   for (auto& w : walls_) {
     w->force.setZero();
     w->torque.setZero();
   }
-  if (walls_.empty()) return;
-  const int T = settings_.threads;
-  const std::size_t nw = walls_.size();
-  std::vector<Vec3> wf(T * nw, Vec3::Zero()), wt(T * nw, Vec3::Zero());
+  wall_f_.assign(std::size_t(T) * nw, Vec3::Zero());
+  wall_t_.assign(std::size_t(T) * nw, Vec3::Zero());
+  std::vector<WallPlaneScreen> planes(nw);
+  for (std::size_t k = 0; k < nw; ++k)
+    if (const auto* pw = dynamic_cast<const PlaneWall*>(walls_[k].get())) {
+      planes[k] = {true, pw->point().x(), pw->point().y(), pw->point().z(),
+                   pw->normal().x(), pw->normal().y(), pw->normal().z()};
+    }
   const ContactModel& cm = model_;
-  const int stride = cm.layout().stride;
-  const double dt = dt_;
-  const long n = long(p_.size());
-#pragma omp parallel num_threads(T)
+  const bool fast = hertz_mindlin_fast_path(cm) && !need_k_lin_ && gap_ == 0;
+  const int nmat = materials_.size();
+  if (fast) {
+    fast_coeffs_.resize(std::size_t(nmat) * nmat);
+    for (int a = 0; a < nmat; ++a)
+      for (int b = 0; b < nmat; ++b) fast_coeffs_[std::size_t(a) * nmat + b] = HertzMindlinCoeffs::from(cm.pair(a, b));
+  }
+  const GenericLaw generic{&cm, p_.material.data(), k_self_.data(), need_k_lin_, dt_, gap_};
+  const bool one_mat = nmat == 1;
+  const int lt = cm.layout().tangential, lr = cm.layout().rolling;
+  const bool rolling = cm.rolling == RollingModel::Epsd2;
+  const Vec3 grav = settings_.gravity;
+  const double h = 0.5 * dt_;
+  const double dt2 = dt_ * dt_, lim = settings_.max_step_travel, lim2 = 0.98 * lim * lim;
+  std::size_t touching = 0;
+  int flagged = 0;
+#pragma omp parallel num_threads(T) reduction(+ : touching) reduction(| : flagged)
   {
     const int tid = omp_get_thread_num();
-    std::vector<WallContactPoint> pts;
-    std::vector<WallContactState> next;
-    ContactGeometry g;
-    ContactResult res;
-#pragma omp for schedule(static)
-    for (long li = 0; li < n; ++li) {
-      const std::size_t i = std::size_t(li);
-      const Vec3 xi = p_.x[i];
-      const double ri = p_.radius[i];
-      auto& hist = wall_hist_[i];
-      next.clear();
-      for (std::size_t wi = 0; wi < nw; ++wi) {
-        const Wall& wall = *walls_[wi];
-        if (!wall.enabled) continue;
-        pts.clear();
-        wall.find_contacts(xi, ri, gap_, pts);
-        for (const auto& c : pts) {
-          WallContactState st{int(wi), c.feature, {}};
-          st.h.fill(0.0);
-          for (const auto& old : hist)
-            if (old.wall == int(wi) && old.feature == c.feature) { st.h = old.h; break; }
-          g.n = c.normal;
-          g.overlap = ri - c.distance;
-          const Vec3 cp = xi - ri * g.n;
-          g.vrel = v_pred_[i] - ri * w_pred_[i].cross(g.n) - wall.velocity_at(cp);
-          g.wrel = w_pred_[i] - wall.angular_velocity;
-          g.r_eff = ri;
-          g.m_eff = p_.mass[i];
-          if (need_k_lin_) {
-            const double kw = materials_.material(wall.material).youngs_modulus * 2 * ri;
-            g.k_lin = k_self_[i] * kw / (k_self_[i] + kw);
-          }
-          const PairCoeffs& pc = cm.pair(p_.material[i], wall.material);
-          if (!evaluate_contact(cm, pc, g, dt, st.h.data(), res)) continue;
-          p_.f[i] += res.force;
-          const Vec3 tq = -ri * g.n.cross(res.tangential);
-          p_.t[i] += res.rolling_torque + tq;
-          if (g.overlap > 0) ++p_.contacts[i];
-          wf[tid * nw + wi] -= res.force;
-          wt[tid * nw + wi] += (cp - wall.origin).cross(-res.force) - res.rolling_torque;
-          if (stride) next.push_back(st);
+    const long lo = row_bounds_[tid], hi = row_bounds_[tid + 1];
+    for (long i = lo; i < hi; ++i) {
+      p_.f[i] = p_.body[i] < 0 ? Vec3(p_.mass[i] * grav) : Vec3::Zero();
+      p_.t[i].setZero();
+      p_.contacts[i] = 0;
+    }
+    ThreadBuffer& tb = tbuf_[tid];
+    std::fill(tb.f.begin(), tb.f.end(), Vec3::Zero());
+    std::fill(tb.t.begin(), tb.t.end(), Vec3::Zero());
+    std::fill(tb.c.begin(), tb.c.end(), 0);
+    if (fast) {
+      const HertzMindlinCoeffs* co = fast_coeffs_.data();
+      const int* mat = p_.material.data();
+      if (rolling && one_mat) touching += pair_rows_batched<true>(lo, hi, tid);
+      else if (rolling) touching += pair_rows(HertzMindlinLaw<true, false>{co, nmat, mat, dt_, lt, lr}, lo, hi, tid);
+      else if (one_mat) touching += pair_rows_batched<false>(lo, hi, tid);
+      else touching += pair_rows(HertzMindlinLaw<false, false>{co, nmat, mat, dt_, lt, lr}, lo, hi, tid);
+    } else {
+      touching += pair_rows(generic, lo, hi, tid);
+    }
+    if (T > 1) {
+#pragma omp barrier
+      // the other threads' contributions to this thread's particles, in a fixed order
+      for (int u = 0; u < T; ++u) {
+        if (u == tid) continue;
+        const ThreadBuffer& ub = tbuf_[u];
+        const long a = std::max(lo, ub.lo), b = std::min(hi, ub.hi);
+        for (long i = a; i < b; ++i) {
+          p_.f[i] += ub.f[i - ub.lo];
+          p_.t[i] += ub.t[i - ub.lo];
+          p_.contacts[i] += ub.c[i - ub.lo];
         }
       }
-      hist.swap(next);
+    }
+    wall_forces_range(lo, hi, tid, planes.data());
+    if (kick) {  // second half kick of velocity Verlet, and a cheap screen for instability
+      for (long i = lo; i < hi; ++i) {
+        if (p_.body[i] >= 0) continue;
+        Vec3& v = p_.v[i];
+        v += (h / p_.mass[i]) * p_.f[i];
+        p_.w[i] += (h / p_.inertia[i]) * p_.t[i];
+        const double r = p_.radius[i];
+        if (!(v.squaredNorm() * dt2 <= lim2 * r * r) || !std::isfinite(p_.x[i].sum())) flagged = 1;
+      }
     }
   }
   for (int t = 0; t < T; ++t)
     for (std::size_t wi = 0; wi < nw; ++wi) {
-      walls_[wi]->force += wf[t * nw + wi];
-      walls_[wi]->torque += wt[t * nw + wi];
+      walls_[wi]->force += wall_f_[std::size_t(t) * nw + wi];
+      walls_[wi]->torque += wall_t_[std::size_t(t) * nw + wi];
     }
+  touching_ = touching;
+  stability_flag_ = flagged;
 }
 
-void World::predict_velocities() {
-  const long n = long(p_.size());
-  v_pred_.resize(n);
-  w_pred_.resize(n);
-  const double h = 0.5 * dt_;
-#pragma omp parallel for num_threads(settings_.threads) schedule(static)
-  for (long i = 0; i < n; ++i) {
-    v_pred_[i] = p_.v[i] + (h / p_.mass[i]) * p_.f[i];
-    w_pred_[i] = p_.w[i] + (h / p_.inertia[i]) * p_.t[i];
+// Counting sort of the particles by cell of the neighbour grid, slowest along the longest extent
+// (so that the contiguous row ranges of the threads meet across the smallest sections).
+void World::sort_particles() {
+  const std::size_t n = p_.size();
+  if (n < 2) return;
+  double rmax = 0;
+  Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
+  for (std::size_t i = 0; i < n; ++i) {
+    rmax = std::max(rmax, p_.radius[i]);
+    lo = lo.cwiseMin(p_.x[i]);
+    hi = hi.cwiseMax(p_.x[i]);
   }
+  const Vec3 ext = hi - lo;
+  if (!ext.allFinite()) return;
+  int ax[3] = {0, 1, 2};
+  std::sort(ax, ax + 3, [&](int a, int b) { return ext[a] > ext[b] || (ext[a] == ext[b] && a < b); });
+  double cell = 2 * rmax + gap_ + nlist_.skin();
+  auto dims = [&](double c) {
+    return Eigen::Array3i(int(ext.x() / c) + 1, int(ext.y() / c) + 1, int(ext.z() / c) + 1);
+  };
+  Eigen::Array3i nc = dims(cell);
+  while (double(nc.x()) * nc.y() * nc.z() > 4.0 * double(n) + 64) {
+    cell *= 1.25;
+    nc = dims(cell);
+  }
+  const std::size_t ncell = std::size_t(nc.x()) * nc.y() * nc.z();
+  const double inv = 1.0 / cell;
+  std::vector<std::uint32_t> key(n), start(ncell + 1, 0), order(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3 q = (p_.x[i] - lo) * inv;
+    int c[3];
+    for (int d = 0; d < 3; ++d) c[d] = std::min(int(q[d]), nc[d] - 1);
+    key[i] = std::uint32_t((std::size_t(c[ax[0]]) * nc[ax[1]] + c[ax[1]]) * nc[ax[2]] + c[ax[2]]);
+    ++start[key[i] + 1];
+  }
+  for (std::size_t c = 0; c < ncell; ++c) start[c + 1] += start[c];
+  bool identity = true;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint32_t at = start[key[i]]++;
+    order[at] = std::uint32_t(i);
+    identity = identity && at == i;
+  }
+  if (identity) return;
+  // Every per-particle array follows; a new field of Particles must be added here and to
+  // remove_particles_if_not (the static_assert below notices a new member).
+  static_assert(sizeof(Particles) == 12 * sizeof(std::vector<double>),
+                "Particles gained a field: permute it in World::sort_particles and remove_particles_if_not");
+  auto apply = [&](auto& v) {
+    if (v.size() != n) return;
+    std::remove_reference_t<decltype(v)> tmp(n);
+    for (std::size_t k = 0; k < n; ++k) tmp[k] = std::move(v[order[k]]);
+    v.swap(tmp);
+  };
+  apply(p_.x); apply(p_.v); apply(p_.w); apply(p_.f); apply(p_.t);
+  apply(p_.radius); apply(p_.mass); apply(p_.inertia);
+  apply(p_.material); apply(p_.body); apply(p_.contacts); apply(p_.id);
+  apply(wall_hist_);
+  apply(k_self_);
+  apply(pos_);
+  apply(kin_);
+  nlist_.permute(order);
+  ++reorders_;
 }
 
 void World::step() {
   if (!initialised_) throw std::logic_error("World::step before initialise()");
   const double dt = dt_, h = 0.5 * dt_;
   const long n = long(p_.size());
-#pragma omp parallel for num_threads(settings_.threads) schedule(static)
+  pos_.resize(n);
+  kin_.resize(n);
+  const std::vector<Vec3>& xb = nlist_.build_positions();
+  // The displacement screen of the neighbour list rides along (free spheres; clump members
+  // move in first_half, so they are screened after it).
+  const bool screen = !bodies_ && long(xb.size()) == n && nlist_.offsets().size() == std::size_t(n) + 1;
+  const double lim2 = nlist_.rebuild_distance2();
+  const std::vector<Vec3>& xin = nlist_.inner_positions();
+  const bool screen_inner = nlist_.inner_valid() && long(xin.size()) == n;
+  const double lim2_inner = nlist_.inner_rebuild_distance2();
+  int moved = 0, moved_inner = 0;
+#pragma omp parallel for num_threads(settings_.threads) schedule(static) reduction(| : moved, moved_inner)
   for (long i = 0; i < n; ++i) {
-    if (p_.body[i] >= 0) continue;
-    p_.v[i] += (h / p_.mass[i]) * p_.f[i];
-    p_.w[i] += (h / p_.inertia[i]) * p_.t[i];
-    p_.x[i] += dt * p_.v[i];
+    const double hm = h / p_.mass[i], hi = h / p_.inertia[i];
+    Vec3 v = p_.v[i], w = p_.w[i];
+    if (p_.body[i] < 0) {  // first half kick and drift
+      v += hm * p_.f[i];
+      w += hi * p_.t[i];
+      p_.v[i] = v;
+      p_.w[i] = w;
+      p_.x[i] += dt * v;
+    }
+    // velocities predicted at the end of the step, for the dashpots
+    const Vec3 vp = v + hm * p_.f[i], wp = w + hi * p_.t[i];
+    Kin& k = kin_[i];
+    for (int c = 0; c < 3; ++c) {
+      k.v[c] = vp[c];
+      k.w[c] = wp[c];
+    }
+    k.m = p_.mass[i];
+    k.pad = 0;
+    const Vec3& x = p_.x[i];
+    pos_[i] = {x.x(), x.y(), x.z(), p_.radius[i]};
+    if (screen && (x - xb[i]).squaredNorm() > lim2) moved = 1;
+    if (screen_inner && (x - xin[i]).squaredNorm() > lim2_inner) moved_inner = 1;
   }
-  predict_velocities();
-  if (bodies_) bodies_->first_half(p_, dt);
+  if (bodies_) {
+    bodies_->first_half(p_, dt);
+    moved_inner = 0;
+#pragma omp parallel for num_threads(settings_.threads) schedule(static) reduction(| : moved_inner)
+    for (long i = 0; i < n; ++i) {
+      pos_[i] = {p_.x[i].x(), p_.x[i].y(), p_.x[i].z(), p_.radius[i]};
+      if (screen_inner && (p_.x[i] - xin[i]).squaredNorm() > lim2_inner) moved_inner = 1;
+    }
+  }
   for (auto& w : walls_) w->advance(dt);
-  nlist_.update(p_);
-  compute_forces();
-#pragma omp parallel for num_threads(settings_.threads) schedule(static)
-  for (long i = 0; i < n; ++i) {
-    if (p_.body[i] >= 0) continue;
-    p_.v[i] += (h / p_.mass[i]) * p_.f[i];
-    p_.w[i] += (h / p_.inertia[i]) * p_.t[i];
+  if (screen ? moved != 0 : nlist_.needs_build(p_)) {
+    if (settings_.spatial_sort && !bodies_ && p_.size() >= settings_.spatial_sort_min) sort_particles();
+    nlist_.build(p_);
+  }
+  if (moved_inner || !nlist_.inner_valid()) nlist_.build_inner(p_);
+  if (hooks_.empty()) {
+    compute_forces(true);  // the second half kick fused into the force loop
+  } else {                 // force hooks (bonds, membranes) come between the forces and the kick
+    compute_forces(false);
+    for (auto& hook : hooks_) hook->add_forces(*this, dt);
+    kick_after_hooks();
   }
   if (bodies_) bodies_->second_half(p_, dt, settings_.gravity);
   time_ += dt;
   ++steps_;
-  check_stability();
+  if (bodies_ || stability_flag_) check_stability();
+}
+
+// The kick of compute_forces(true), run after the force hooks: second half kick of velocity
+// Verlet for free spheres and the same cheap instability screen.
+void World::kick_after_hooks() {
+  const long n = long(p_.size());
+  const double h = 0.5 * dt_, dt2 = dt_ * dt_, lim = settings_.max_step_travel, lim2 = 0.98 * lim * lim;
+  int flagged = 0;
+#pragma omp parallel for num_threads(settings_.threads) schedule(static) reduction(| : flagged)
+  for (long i = 0; i < n; ++i) {
+    if (p_.body[i] >= 0) continue;
+    Vec3& v = p_.v[i];
+    v += (h / p_.mass[i]) * p_.f[i];
+    p_.w[i] += (h / p_.inertia[i]) * p_.t[i];
+    const double r = p_.radius[i];
+    if (!(v.squaredNorm() * dt2 <= lim2 * r * r) || !std::isfinite(p_.x[i].sum())) flagged = 1;
+  }
+  stability_flag_ = flagged;
 }
 
 void World::check_stability() const {
@@ -355,8 +795,8 @@ std::size_t World::memory_bytes() const {
   const std::size_t n = p_.size();
   std::size_t b = n * (5 * sizeof(Vec3) + 3 * sizeof(double) + 3 * sizeof(int) + 8);
   b += nlist_.memory_bytes() + k_self_.capacity() * 8;
-  for (const auto& v : thread_f_) b += v.capacity() * sizeof(Vec3) * 2;
-  for (const auto& v : thread_c_) b += v.capacity() * sizeof(int);
+  b += pos_.capacity() * sizeof(PosRad) + kin_.capacity() * sizeof(Kin);
+  for (const auto& tb : tbuf_) b += tb.f.capacity() * sizeof(Vec3) * 2 + tb.c.capacity() * sizeof(int);
   for (const auto& h : wall_hist_) b += sizeof(h) + h.capacity() * sizeof(WallContactState);
   return b;
 }

@@ -10,10 +10,12 @@
 #include <vector>
 
 #include "contact/contact_model.hpp"
+#include "contact/kernel.hpp"
 #include "geometry/wall.hpp"
 #include "material/material.hpp"
 #include "neighbor/neighbor_list.hpp"
 #include "world/body_dynamics.hpp"
+#include "world/force_hook.hpp"
 #include "world/particles.hpp"
 
 namespace regolith {
@@ -31,6 +33,12 @@ struct WorldSettings {
   double skin = 0;                 // m; 0 = half the largest particle radius
   int threads = 1;
   double max_step_travel = 0.5;    // stop when a particle moves more than this x its radius per step
+  // Spatial sorting: at neighbour rebuilds inside step(), particles are reordered along the cell
+  // grid for memory locality (all per-particle arrays, pair and wall history follow; Particles::id
+  // is kept, indices change; World::reorders() counts it). Skipped with clumps (bodies keep member
+  // indices) and for worlds of fewer than spatial_sort_min particles.
+  bool spatial_sort = true;
+  std::size_t spatial_sort_min = 1024;
 };
 
 class World {
@@ -39,6 +47,7 @@ class World {
   explicit World(const WorldSettings& s) : settings_(s) {}
 
   WorldSettings& settings() { return settings_; }
+  const WorldSettings& settings() const { return settings_; }
   MaterialTable& materials() { return materials_; }
   const MaterialTable& materials() const { return materials_; }
   void set_contact_model(const ContactModelSpec& spec) { spec_ = spec; }
@@ -52,6 +61,19 @@ class World {
   }
   void set_body_dynamics(std::unique_ptr<BodyDynamics> b) { bodies_ = std::move(b); }
   BodyDynamics* body_dynamics() { return bodies_.get(); }
+  const BodyDynamics* body_dynamics() const { return bodies_.get(); }
+  // Extra forces (bonds, membranes) evaluated every step after pair and wall forces and before the
+  // second half kick, in the order added (world/force_hook.hpp). The world shares ownership.
+  void add_force_hook(std::shared_ptr<ForceHook> h) {
+    if (!h) throw std::invalid_argument("force hook: null");
+    hooks_.push_back(std::move(h));
+  }
+  bool remove_force_hook(const ForceHook* h) {
+    for (auto it = hooks_.begin(); it != hooks_.end(); ++it)
+      if (it->get() == h) { hooks_.erase(it); return true; }
+    return false;
+  }
+  const std::vector<std::shared_ptr<ForceHook>>& force_hooks() const { return hooks_; }
 
   // Validates everything, derives the time step, builds neighbour lists and the first forces.
   // Throws std::invalid_argument naming the setting at fault.
@@ -73,10 +95,12 @@ class World {
   std::vector<std::unique_ptr<Wall>>& walls() { return walls_; }
   const std::vector<std::unique_ptr<Wall>>& walls() const { return walls_; }
   NeighborList& neighbors() { return nlist_; }
+  const NeighborList& neighbors() const { return nlist_; }
 
   double kinetic_energy() const;           // translational + rotational, bodies included
   double max_speed() const;
   std::size_t touching_pairs() const { return touching_; }
+  std::uint64_t reorders() const { return reorders_; }  // spatial sorts so far (indices changed)
   std::size_t memory_bytes() const;
   // Removes particles for which keep(i) is false (free spheres only), keeping order.
   std::size_t remove_particles_if_not(const std::function<bool(std::size_t)>& keep);
@@ -88,14 +112,47 @@ class World {
     std::array<double, kMaxHistory> h;
   };
   std::vector<std::vector<WallContactState>>& wall_history() { return wall_hist_; }
+  const std::vector<std::vector<WallContactState>>& wall_history() const { return wall_hist_; }
   void restore_clock(double time, std::uint64_t steps) { time_ = time; steps_ = steps; }
+  // Checkpoint restart (io/checkpoint), after initialise(): installs saved neighbour lists with
+  // their contact history and drops the thread partition derived from the lists it replaces.
+  void restore_neighbors(const NeighborList::State& s) {
+    nlist_.restore(s);
+    partition_builds_ = ~std::uint64_t(0);
+  }
 
  private:
-  void compute_forces();
-  void pair_forces();
-  void wall_forces();
+  void compute_forces(bool kick);
+  void kick_after_hooks();  // second half kick + instability screen, when hooks ran after the forces
   void check_stability() const;
-  void predict_velocities();
+  void refresh_packed();
+  void sort_particles();
+  void prepare_partition();
+  struct WallPlaneScreen {  // a PlaneWall's plane, to skip far particles without a virtual call
+    bool plane = false;
+    double px = 0, py = 0, pz = 0, nx = 0, ny = 0, nz = 0;
+  };
+  void wall_forces_range(long lo, long hi, int tid, const WallPlaneScreen* planes);
+  template <class Law>
+  std::size_t pair_rows(const Law& law, long lo, long hi, int tid);
+  template <bool Rolling>
+  std::size_t pair_rows_batched(long lo, long hi, int tid);
+
+  // Packed per-particle data of the pair loop (refreshed every step from Particles): position
+  // and radius in one 32-byte block, predicted velocities and mass in one 64-byte line.
+  struct alignas(32) PosRad {
+    double x, y, z, r;
+  };
+  struct alignas(64) Kin {
+    double v[3], m, w[3], pad;
+  };
+  // Per-thread accumulators for the rows of one thread's contiguous range that reach particles
+  // of other threads: only the window [lo, hi) of such partners is kept, not all N.
+  struct ThreadBuffer {
+    long lo = 0, hi = 0;
+    std::vector<Vec3> f, t;
+    std::vector<int> c;
+  };
 
   WorldSettings settings_;
   MaterialTable materials_;
@@ -109,14 +166,21 @@ class World {
   std::vector<double> k_self_;  // E_i d_i per particle (seed 001 eq. 3)
   // Velocities at the end of the step, predicted from the last accelerations: the dashpots see
   // v(t+dt) to O(dt^2) instead of the half-step velocity, which keeps restitution exact at
-  // practical time steps.
-  std::vector<Vec3> v_pred_, w_pred_;
-  std::vector<std::vector<Vec3>> thread_f_, thread_t_;
-  std::vector<std::vector<int>> thread_c_;
+  // practical time steps. Kept in kin_ beside the mass.
+  std::vector<PosRad> pos_;
+  std::vector<Kin> kin_;
+  std::vector<long> row_bounds_;          // thread t owns rows [row_bounds_[t], row_bounds_[t+1])
+  std::vector<ThreadBuffer> tbuf_;
+  std::uint64_t partition_builds_ = ~std::uint64_t(0);
+  std::vector<Vec3> wall_f_, wall_t_;     // per thread x wall loads
+  std::uint64_t reorders_ = 0;
+  std::vector<HertzMindlinCoeffs> fast_coeffs_;  // per material pair, for the Hertz-Mindlin fast path
+  int stability_flag_ = 0;
   bool initialised_ = false, need_k_lin_ = false;
   double dt_ = 0, time_ = 0, gap_ = 0;
   std::uint64_t steps_ = 0;
   std::size_t touching_ = 0;
+  std::vector<std::shared_ptr<ForceHook>> hooks_;
 };
 
 }  // namespace regolith

@@ -1,0 +1,36 @@
+#!/bin/bash
+# Cost per particle-step of regolith against N and threads:
+#   bench/scaling.sh [REPEATS] [N list] [thread list]   (defaults: 3, "5000 20000 80000", "1 2")
+# Best-of and median of REPEATS runs of the reference problem (columns settled once and cached;
+# the N = 80000 column takes a while to settle the first time).
+set -eo pipefail
+R=${1:-3} NS=${2:-"5000 20000 80000"} TS=${3:-"1 2"}
+here=$(cd "$(dirname "$0")" && pwd)
+source "$here/common.sh"
+ensure_bench_binary
+res=$BENCH_WORK/scaling_$(date +%Y%m%d_%H%M%S).txt
+echo "# scaling.sh $R \"$NS\" \"$TS\" on $(hostname) $(date -Is), $(nproc) cores" | tee "$res"
+for N in $NS; do "$BENCH_BIN" --n "$N" --prepare --work "$BENCH_WORK" >"$BENCH_WORK/prep_regolith_N$N.log" 2>&1; done
+for ((k = 0; k < R; k++)); do  # repeats outermost: noise spreads over all cases alike
+  for N in $NS; do
+    for T in $TS; do
+      log=$BENCH_WORK/scal_N${N}_T$T.log
+      "$BENCH_BIN" --n "$N" --threads "$T" --work "$BENCH_WORK" >"$log" 2>&1
+      mem=$(awk '/^peak_memory_bytes_per_particle/ {print $2}' "$log")
+      cpp=$(awk '/^contacts_per_particle/ {print $2}' "$log")
+      echo "run N $N T $T rep $k pps $(pps_of "$log") mem_B_per_particle $mem contacts_per_particle $cpp" | tee -a "$res"
+    done
+  done
+done
+python3 - "$res" <<'PY'
+import sys, statistics as st, collections
+runs = collections.defaultdict(list); mem = {}
+for line in open(sys.argv[1]):
+    f = line.split()
+    if f and f[0] == "run":
+        runs[(int(f[2]), int(f[4]))].append(float(f[8])); mem[(int(f[2]), int(f[4]))] = f[10]
+print(f"{'N':>6} {'T':>2} | {'ns/particle-step best':>21} {'median':>7} | {'M p-steps/s best':>16} | {'peak B/particle':>15}")
+for (N, T), v in sorted(runs.items()):
+    print(f"{N:>6} {T:>2} | {1e9/max(v):21.1f} {1e9/st.median(v):7.1f} | {max(v)/1e6:16.2f} | {mem[(N, T)]:>15}")
+PY
+echo "# raw runs: $res"

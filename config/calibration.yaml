@@ -1,0 +1,82 @@
+# Parameters of regolith's calibration_node (loaded into its private namespace by launch/aor.launch).
+# Every key is optional; the value shown is the default used when the key is absent unless it says
+# otherwise. Units are SI.
+
+# ---------------------------------------------------------------- node
+frame_id: world            # frame of /aor/particles, /aor/apparatus and the result headers
+publish_static_tf: true    # broadcast frame_id -> aor_apparatus (identity) so rviz knows frame_id
+run_at_start: true         # run startup_task once when the node starts, then keep serving
+startup_task: run_aor      # run_aor (one AoR test with the aor/ defaults) | calibrate (the
+                           # calibration/ defaults, end to end) | none
+publish_particles: true    # stream the running test's VTK frames as PointCloud2 + wall markers
+vtk_interval: 0.05         # s of simulated time between frames written while publish_particles
+publish_period: 0.25       # s of wall time between checks for a new frame
+progress_period: 0.2       # s of wall time between two progress messages of the same phase
+output_root: ""            # every run's files go below it; "" = $ROS_HOME/regolith (~/.ros/regolith):
+                           #   aor/<id>/, calibration/<id>/{runs.csv, material.yaml, runs/run_NNN/},
+                           #   materials/<name>_<id>.yaml (the default output_material of /calibrate)
+max_processes: 2           # parallel simulations of one calibration batch (child processes)
+in_process: false          # true: simulate inside the node's process, one run after another
+queue_timeout: 600         # s a long request waits for a running one before it is answered "busy"
+
+# ---------------------------------------------------------------- simulations
+# The defaults of /run_aor and the base configuration of every /calibrate run. Keys left out keep the
+# AorConfig defaults of src/core/protocols/angle_of_repose.hpp (or of aor/config_yaml when given).
+aor:
+  config_yaml: ""          # protocol YAML read with AorConfig::from_yaml first, e.g.
+                           # $(find regolith)/config/protocols/aor.yaml ("" = built-in defaults, which
+                           # are that file's values); the keys below override it
+  # The default is a small quick test (about 10 s on one core), not a seed-scale pile: 1000 soft 1 mm
+  # spheres in a 12 mm lifted cylinder. A seed-scale pile needs several thousand particles.
+  method: cylinder_lift    # funnel (ISO 4324, seed 001) | funnel_lifted (seed 000) | cylinder_lift (fast)
+  particles: 1000
+  d50: 0.001               # m, sphere diameter
+  gravity: 9.81            # m/s^2 (Moon 1.62)
+  seed: 1                  # packing seed; every design run uses the same one (common random numbers)
+  threads: 1               # OpenMP threads per simulation
+  max_time: 2.0            # s of simulated time before a run stops with a warning
+  geometry:                # any key of the protocol's geometry section (config/protocols/aor.yaml)
+    cylinder_diameter: 0.012
+    cylinder_height: 0.03
+    lift_speed: 0.1        # m/s
+    plate_diameter: 0.06
+  measure:
+    crop_top_d50: 3        # the small pile cannot afford seed 001's 10 d50 crops
+    crop_bottom_d50: 2
+    # num_sections: 36
+  # contact:               # sub-model per slot (src/core/contact/registry.cpp); the protocol default
+  #   normal: hertz        # is seed 001's hertz / seed001 damping / linear_coulomb / linear_spring_limit
+  #   damping: seed001
+  #   tangential: linear_coulomb
+  #   rolling: linear_spring_limit   # must read rolling_friction for it to be calibrated
+  #   adhesion: none       # jkr reads surface_energy; distance_fraction reads adhesive_*
+  parameters:              # any AorConfig::set_parameter name: value
+    youngs_modulus: 5.0e+6 # Pa: soft particles allow a large time step (quick, not FJS-1's 42.5 MPa)
+    friction: 0.4          # particle-particle static friction
+    rolling_friction: 0.08
+
+# ---------------------------------------------------------------- calibration
+# Defaults of /calibrate for the fields a request leaves at 0 / "" (the request must always name its
+# parameters and ranges), and the whole campaign when startup_task is calibrate.
+calibration:
+  design: factorial        # factorial (seed 000) | morris (seed 001) | lhs
+  parameter_names: [friction, rolling_friction]   # seed 000: static and rolling friction
+  lower: [0.2, 0.01]
+  upper: [0.5, 0.15]
+  levels: 0                # factorial levels per parameter / Morris grid levels (0 = 3 / 6)
+  runs: 0                  # LHS points / Morris trajectories (0 = 9 / 7)
+  seed: 1                  # Morris / LHS design seed
+  model: auto              # auto (linear for factorial = seed 000 eq. 2, stepwise otherwise =
+                           # seed 001 eq. 25) | linear | quadratic | stepwise
+  stepwise:
+    p_enter: 0.05          # partial-F entry p-value
+    p_remove: 0.10         # t-test removal p-value
+  inverse:
+    samples: 20000         # Latin-hypercube points for the starts and the 1-std uncertainty box
+  target_angle_deg: 40.9   # seed 000's FJS-1 funnel experiment
+  target_std_deg: 1.17
+  recording_set: ""        # folder or manifest.yaml; its angle_of_repose recording replaces the target
+  recording_id: ""         # which recording of the set ("" = the first angle_of_repose one)
+  confirm: true            # re-run the simulation at the answer
+  confirmation_runs: 1     # seeds aor/seed + i; their mean is the confirmed angle
+  material_name: ""        # name written into the material YAML ("" = the base material's name)

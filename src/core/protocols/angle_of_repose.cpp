@@ -1,0 +1,1452 @@
+// The angle-of-repose protocol: configuration (YAML, named parameters, validation), the run that
+// drives a World through fill -> settle -> discharge -> rest -> measure, the result file and
+// progress-line formats of the regolith_aor tool, and the process-parallel batch runner.
+#include "protocols/angle_of_repose.hpp"
+
+#include <unistd.h>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <memory>
+#include <random>
+#include <sstream>
+#include <stdexcept>
+
+#include "geometry/cone_wall.hpp"
+#include "geometry/cylinder_wall.hpp"
+#include "geometry/wall.hpp"
+#include "io/vtk.hpp"
+#include "protocols/process_batch.hpp"
+#include "world/clumps.hpp"
+#include "world/insertion.hpp"
+#include "world/size_distribution.hpp"
+#include "world/world.hpp"
+
+namespace regolith {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+[[noreturn]] void bad(const std::string& field, const std::string& what) {
+  throw std::invalid_argument(field + ": " + what);
+}
+void require(bool ok, const std::string& field, const std::string& what) {
+  if (!ok) bad(field, what);
+}
+bool finite(double x) { return std::isfinite(x); }
+void positive(double v, const std::string& field, const char* unit) {
+  require(finite(v) && v > 0, field, std::string("must be a positive finite number (") + unit + ")");
+}
+void non_negative(double v, const std::string& field, const char* unit) {
+  require(finite(v) && v >= 0, field, std::string("must be a finite number >= 0 (") + unit + ")");
+}
+
+std::string fmt(double v, int digits = 17) {
+  std::ostringstream s;
+  s.precision(digits);
+  s << v;
+  return s.str();
+}
+
+// ------------------------------------------------------------------------------ YAML reading
+// A map section whose keys are read one by one; finish() rejects the keys nobody read.
+class Section {
+ public:
+  Section(const YAML::Node& n, std::string path, std::string file)
+      : node_(n), path_(std::move(path)), file_(std::move(file)) {
+    if (node_ && !node_.IsNull() && !node_.IsMap()) fail(path_.empty() ? "(top level)" : path_, "must be a map");
+  }
+  [[noreturn]] void fail(const std::string& field, const std::string& what) const {
+    throw std::invalid_argument((file_.empty() ? "" : file_ + ": ") + field + ": " + what);
+  }
+  std::string field(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+  YAML::Node get(const std::string& key) {
+    valid_.push_back(key);
+    if (!node_ || !node_.IsMap()) return YAML::Node();
+    return node_[key];
+  }
+  void num(const std::string& key, double& v) {
+    const YAML::Node n = get(key);
+    if (!n || n.IsNull()) return;
+    if (!n.IsScalar()) fail(field(key), "expected a number");
+    const std::string s = n.Scalar();
+    char* end = nullptr;
+    errno = 0;
+    const double x = std::strtod(s.c_str(), &end);
+    const bool parsed = !s.empty() && end && *end == '\0';
+    std::string low = s;
+    for (auto& c : low) c = char(std::tolower(static_cast<unsigned char>(c)));
+    if (!parsed) {
+      if (low == ".nan" || low == ".inf" || low == "-.inf" || low == "+.inf")
+        fail(field(key), "must be a finite number (got " + s + ")");
+      fail(field(key), "expected a number, got '" + s + "'");
+    }
+    if (!finite(x)) fail(field(key), "must be a finite number (got " + s + ")");
+    v = x;
+  }
+  template <class Int>
+  void integer(const std::string& key, Int& v) {
+    const YAML::Node n = get(key);
+    if (!n || n.IsNull()) return;
+    if (!n.IsScalar()) fail(field(key), "expected an integer");
+    const std::string s = n.Scalar();
+    char* end = nullptr;
+    errno = 0;
+    const long long x = std::strtoll(s.c_str(), &end, 10);
+    if (s.empty() || !end || *end != '\0' || errno == ERANGE) {
+      // Accept integral values written as floats (3e3).
+      double d = 0;
+      char* e2 = nullptr;
+      d = std::strtod(s.c_str(), &e2);
+      if (s.empty() || !e2 || *e2 != '\0' || !finite(d) || d != std::floor(d) || std::fabs(d) > 9e15)
+        fail(field(key), "expected an integer, got '" + s + "'");
+      assign_int(key, v, (long long)d);
+      return;
+    }
+    assign_int(key, v, x);
+  }
+  void str(const std::string& key, std::string& v) {
+    const YAML::Node n = get(key);
+    if (!n || n.IsNull()) return;
+    if (!n.IsScalar()) fail(field(key), "expected a string");
+    v = n.Scalar();
+  }
+  Section sub(const std::string& key) { return Section(get(key), field(key), file_); }
+  void finish() const {
+    if (!node_ || !node_.IsMap()) return;
+    for (const auto& kv : node_) {
+      const std::string k = kv.first.Scalar();
+      if (std::find(valid_.begin(), valid_.end(), k) == valid_.end()) {
+        std::string list;
+        for (const auto& v : valid_) list += (list.empty() ? "" : ", ") + v;
+        fail(field(k), "unknown key (valid here: " + list + ")");
+      }
+    }
+  }
+
+ private:
+  template <class Int>
+  void assign_int(const std::string& key, Int& v, long long x) {
+    if (x < (long long)std::numeric_limits<Int>::min() ||
+        (x > 0 && (unsigned long long)x > (unsigned long long)std::numeric_limits<Int>::max()))
+      fail(field(key), "integer out of range");
+    v = Int(x);
+  }
+  YAML::Node node_;
+  std::string path_, file_;
+  std::vector<std::string> valid_;
+};
+
+void read_material(Section s, Material& m) {
+  s.str("name", m.name);
+  s.num("density", m.density);
+  s.num("youngs_modulus", m.youngs_modulus);
+  s.num("poisson_ratio", m.poisson_ratio);
+  s.finish();
+}
+
+void read_interaction(Section s, Interaction& x) {
+  s.num("restitution", x.restitution);
+  s.num("friction", x.friction);
+  s.num("rolling_friction", x.rolling_friction);
+  s.num("tangential_stiffness_ratio", x.tangential_stiffness_ratio);
+  s.num("hysteretic_lambda", x.hysteretic_lambda);
+  s.num("surface_energy", x.surface_energy);
+  s.num("adhesive_distance", x.adhesive_distance);
+  s.num("adhesive_force_fraction", x.adhesive_force_fraction);
+  s.finish();
+}
+
+// ------------------------------------------------------------------------- named parameters
+struct ParamRef {
+  double* value = nullptr;        // a double field, or
+  std::size_t* count = nullptr;   // the particle count
+  std::string check;              // which part to validate after setting
+};
+
+const std::vector<std::string>& interaction_keys() {
+  static const std::vector<std::string> k = {"friction",         "rolling_friction",
+                                             "restitution",      "tangential_stiffness_ratio",
+                                             "hysteretic_lambda", "surface_energy",
+                                             "adhesive_distance", "adhesive_force_fraction"};
+  return k;
+}
+
+double* interaction_field(Interaction& x, const std::string& k) {
+  if (k == "friction" || k == "static_friction") return &x.friction;
+  if (k == "rolling_friction") return &x.rolling_friction;
+  if (k == "restitution") return &x.restitution;
+  if (k == "tangential_stiffness_ratio") return &x.tangential_stiffness_ratio;
+  if (k == "hysteretic_lambda") return &x.hysteretic_lambda;
+  if (k == "surface_energy") return &x.surface_energy;
+  if (k == "adhesive_distance") return &x.adhesive_distance;
+  if (k == "adhesive_force_fraction") return &x.adhesive_force_fraction;
+  return nullptr;
+}
+
+ParamRef param_ref(AorConfig& c, const std::string& name) {
+  ParamRef r;
+  const std::string wall = "wall_";
+  if (name.compare(0, wall.size(), wall) == 0) {
+    r.value = interaction_field(c.particle_wall, name.substr(wall.size()));
+    r.check = "particle_wall";
+  } else if ((r.value = interaction_field(c.particle_particle, name))) {
+    r.check = "particle_particle";
+  } else if (name == "youngs_modulus") {
+    r.value = &c.material.youngs_modulus;
+    r.check = "material";
+  } else if (name == "poisson_ratio") {
+    r.value = &c.material.poisson_ratio;
+    r.check = "material";
+  } else if (name == "density") {
+    r.value = &c.material.density;
+    r.check = "material";
+  } else if (name == "gravity") {
+    r.value = &c.gravity;
+    r.check = "gravity";
+  } else if (name == "d50") {
+    r.value = &c.d50;
+    r.check = "d50";
+  } else if (name == "particles") {
+    r.count = &c.particles;
+    r.check = "particles";
+  }
+  return r;
+}
+
+// ------------------------------------------------------------------------------ run helpers
+const char* kMethods[] = {"funnel", "funnel_lifted", "cylinder_lift"};
+
+std::string resolve_path(const std::string& p) {
+  if (p.empty()) return p;
+  if (fs::path(p).is_absolute() || fs::exists(p)) return p;
+#ifdef REGOLITH_SOURCE_DIR
+  const std::string s = std::string(REGOLITH_SOURCE_DIR) + "/" + p;
+  if (fs::exists(s)) return s;
+#endif
+  return p;
+}
+
+SizeDistribution config_psd(const AorConfig& c) {
+  if (c.size_distribution_yaml.empty()) return SizeDistribution::monodisperse(c.d50);
+  YAML::Node n;
+  try {
+    n = YAML::Load(c.size_distribution_yaml);
+  } catch (const YAML::Exception& e) {
+    bad("particles.size_distribution", std::string("not valid YAML: ") + e.what());
+  }
+  return SizeDistribution::from_yaml(n, "particles.size_distribution");
+}
+
+std::string trim(const std::string& s) {
+  const auto a = s.find_first_not_of(" \t\r\n");
+  if (a == std::string::npos) return {};
+  const auto b = s.find_last_not_of(" \t\r\n");
+  return s.substr(a, b - a + 1);
+}
+
+std::string last_lines(const std::string& s, std::size_t max_chars = 1500) {
+  std::string t = trim(s);
+  if (t.size() > max_chars) t = "..." + t.substr(t.size() - max_chars);
+  return t;
+}
+
+}  // namespace
+
+// ===================================================================================== config
+AorConfig::AorConfig() {
+  // Seed 001, Table 1 (JSC-1A): grain density 2900 kg/m^3, E = 45 MPa, nu = 0.5.
+  material.name = "jsc1a";
+  material.density = 2900;
+  material.youngs_modulus = 45e6;
+  material.poisson_ratio = 0.5;
+  // The ISO 4324 apparatus is metal; seed 001 gives no boundary material, steel is assumed.
+  wall_material.name = "steel";
+  wall_material.density = 7850;
+  wall_material.youngs_modulus = 200e9;
+  wall_material.poisson_ratio = 0.3;
+  // Seed 001, Table 2 (particle-particle | particle-boundary). The rolling resistance is not in
+  // Table 2; 0.2 is the lower end of the range of its Table 5. Adhesion values are carried but the
+  // adhesion sub-model is off by default (see config/protocols/aor.yaml).
+  particle_particle.friction = 0.7;
+  particle_particle.restitution = 0.2;
+  particle_particle.tangential_stiffness_ratio = 1.0;
+  particle_particle.rolling_friction = 0.2;
+  particle_particle.adhesive_distance = 1e-4;
+  particle_particle.adhesive_force_fraction = 0.2;
+  particle_wall = particle_particle;
+  particle_wall.restitution = 0.3;
+  particle_wall.adhesive_force_fraction = 0.0;
+  // Seed 001 section 3.2's recommendation: Hertzian spring-dashpot (eqs. 10-14) with the linear
+  // spring Coulomb limit (eqs. 18-20), and the linear spring rolling limit of every run (21-24).
+  contact.normal = "hertz";
+  contact.damping = "seed001";
+  contact.tangential = "linear_coulomb";
+  contact.rolling = "linear_spring_limit";
+  contact.adhesion = "none";
+  contact.bond = "none";
+}
+
+AorConfig AorConfig::from_yaml(const YAML::Node& n, const std::string& file) {
+  AorConfig c;
+  Section top(n, "", file);
+  top.str("method", c.method);
+  {
+    Section g = top.sub("geometry");
+    g.num("funnel_outlet_diameter", c.funnel_outlet_diameter);
+    g.num("funnel_top_diameter", c.funnel_top_diameter);
+    g.num("funnel_cone_height", c.funnel_cone_height);
+    g.num("funnel_cylinder_height", c.funnel_cylinder_height);
+    g.num("funnel_height", c.funnel_height);
+    g.num("lift_gap_diameters", c.lift_gap_diameters);
+    g.num("plate_diameter", c.plate_diameter);
+    g.num("cylinder_diameter", c.cylinder_diameter);
+    g.num("cylinder_height", c.cylinder_height);
+    g.num("lift_speed", c.lift_speed);
+    g.finish();
+  }
+  {
+    Section p = top.sub("particles");
+    p.integer("count", c.particles);
+    p.num("d50", c.d50);
+    const YAML::Node psd = p.get("size_distribution");
+    if (psd && !psd.IsNull()) {
+      if (!psd.IsMap()) p.fail(p.field("size_distribution"), "must be a map (a SizeDistribution)");
+      c.size_distribution_yaml = YAML::Dump(psd);
+    }
+    p.str("shape", c.shape);
+    p.str("fill_method", c.fill_method);
+    p.num("fill_max_volume_fraction", c.fill_max_volume_fraction);
+    p.finish();
+    // A clump template path relative to the config file.
+    if (c.shape != "sphere" && !file.empty() && !fs::path(c.shape).is_absolute()) {
+      const fs::path rel = fs::path(file).parent_path() / c.shape;
+      if (fs::exists(rel)) c.shape = rel.string();
+    }
+  }
+  read_material(top.sub("material"), c.material);
+  read_material(top.sub("wall_material"), c.wall_material);
+  {
+    Section s = top.sub("contact");
+    s.str("normal", c.contact.normal);
+    s.str("damping", c.contact.damping);
+    s.str("tangential", c.contact.tangential);
+    s.str("rolling", c.contact.rolling);
+    s.str("adhesion", c.contact.adhesion);
+    s.str("bond", c.contact.bond);
+    s.finish();
+  }
+  read_interaction(top.sub("particle_particle"), c.particle_particle);
+  read_interaction(top.sub("particle_wall"), c.particle_wall);
+  top.num("gravity", c.gravity);
+  {
+    Section r = top.sub("run");
+    r.integer("seed", c.seed);
+    r.integer("threads", c.threads);
+    r.num("time_step", c.time_step);
+    r.num("time_step_safety", c.time_step_safety);
+    r.num("settle_ke_per_particle", c.settle_ke_per_particle);
+    r.num("stop_ke_per_particle", c.stop_ke_per_particle);
+    r.num("min_settle_time", c.min_settle_time);
+    r.num("stall_time", c.stall_time);
+    r.num("max_time", c.max_time);
+    r.num("check_interval", c.check_interval);
+    r.num("progress_interval", c.progress_interval);
+    r.finish();
+  }
+  {
+    Section m = top.sub("measure");
+    AorMeasureOptions& o = c.measure;
+    m.integer("num_sections", o.num_sections);
+    m.num("section_half_thickness_d50", o.section_half_thickness_d50);
+    m.num("bin_width_d50", o.bin_width_d50);
+    m.num("crop_top_d50", o.crop_top_d50);
+    m.num("crop_bottom_d50", o.crop_bottom_d50);
+    m.num("min_fit_fraction", o.min_fit_fraction);
+    m.num("welsch_c", o.welsch_c);
+    m.integer("max_iterations", o.max_iterations);
+    m.num("tolerance", o.tolerance);
+    m.integer("min_points_per_side", o.min_points_per_side);
+    m.finish();
+  }
+  {
+    Section o = top.sub("output");
+    o.str("dir", c.output_dir);
+    o.num("vtk_interval", c.vtk_interval);
+    o.finish();
+  }
+  top.finish();
+  try {
+    c.validate();
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument((file.empty() ? "" : file + ": ") + e.what());
+  }
+  return c;
+}
+
+AorConfig AorConfig::load(const std::string& path) {
+  YAML::Node n;
+  try {
+    n = YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    throw std::invalid_argument(path + ": cannot open the file");
+  } catch (const YAML::Exception& e) {
+    throw std::invalid_argument(path + ": not valid YAML: " + e.what());
+  }
+  return from_yaml(n, path);
+}
+
+std::string AorConfig::to_yaml() const {
+  YAML::Emitter e;
+  e.SetDoublePrecision(17);
+  e << YAML::BeginMap;
+  e << YAML::Key << "method" << YAML::Value << method;
+  e << YAML::Key << "geometry" << YAML::Value << YAML::BeginMap;
+  e << YAML::Key << "funnel_outlet_diameter" << YAML::Value << funnel_outlet_diameter;
+  e << YAML::Key << "funnel_top_diameter" << YAML::Value << funnel_top_diameter;
+  e << YAML::Key << "funnel_cone_height" << YAML::Value << funnel_cone_height;
+  e << YAML::Key << "funnel_cylinder_height" << YAML::Value << funnel_cylinder_height;
+  e << YAML::Key << "funnel_height" << YAML::Value << funnel_height;
+  e << YAML::Key << "lift_gap_diameters" << YAML::Value << lift_gap_diameters;
+  e << YAML::Key << "plate_diameter" << YAML::Value << plate_diameter;
+  e << YAML::Key << "cylinder_diameter" << YAML::Value << cylinder_diameter;
+  e << YAML::Key << "cylinder_height" << YAML::Value << cylinder_height;
+  e << YAML::Key << "lift_speed" << YAML::Value << lift_speed;
+  e << YAML::EndMap;
+  e << YAML::Key << "particles" << YAML::Value << YAML::BeginMap;
+  e << YAML::Key << "count" << YAML::Value << (unsigned long long)particles;
+  e << YAML::Key << "d50" << YAML::Value << d50;
+  if (!size_distribution_yaml.empty())
+    e << YAML::Key << "size_distribution" << YAML::Value << YAML::Load(size_distribution_yaml);
+  e << YAML::Key << "shape" << YAML::Value << shape;
+  e << YAML::Key << "fill_method" << YAML::Value << fill_method;
+  e << YAML::Key << "fill_max_volume_fraction" << YAML::Value << fill_max_volume_fraction;
+  e << YAML::EndMap;
+  auto mat = [&](const char* key, const Material& m) {
+    e << YAML::Key << key << YAML::Value << YAML::BeginMap;
+    e << YAML::Key << "name" << YAML::Value << m.name;
+    e << YAML::Key << "density" << YAML::Value << m.density;
+    e << YAML::Key << "youngs_modulus" << YAML::Value << m.youngs_modulus;
+    e << YAML::Key << "poisson_ratio" << YAML::Value << m.poisson_ratio;
+    e << YAML::EndMap;
+  };
+  mat("material", material);
+  mat("wall_material", wall_material);
+  e << YAML::Key << "contact" << YAML::Value << YAML::BeginMap;
+  e << YAML::Key << "normal" << YAML::Value << contact.normal;
+  e << YAML::Key << "damping" << YAML::Value << contact.damping;
+  e << YAML::Key << "tangential" << YAML::Value << contact.tangential;
+  e << YAML::Key << "rolling" << YAML::Value << contact.rolling;
+  e << YAML::Key << "adhesion" << YAML::Value << contact.adhesion;
+  e << YAML::Key << "bond" << YAML::Value << contact.bond;
+  e << YAML::EndMap;
+  auto inter = [&](const char* key, const Interaction& x) {
+    e << YAML::Key << key << YAML::Value << YAML::BeginMap;
+    e << YAML::Key << "restitution" << YAML::Value << x.restitution;
+    e << YAML::Key << "friction" << YAML::Value << x.friction;
+    e << YAML::Key << "rolling_friction" << YAML::Value << x.rolling_friction;
+    e << YAML::Key << "tangential_stiffness_ratio" << YAML::Value << x.tangential_stiffness_ratio;
+    e << YAML::Key << "hysteretic_lambda" << YAML::Value << x.hysteretic_lambda;
+    e << YAML::Key << "surface_energy" << YAML::Value << x.surface_energy;
+    e << YAML::Key << "adhesive_distance" << YAML::Value << x.adhesive_distance;
+    e << YAML::Key << "adhesive_force_fraction" << YAML::Value << x.adhesive_force_fraction;
+    e << YAML::EndMap;
+  };
+  inter("particle_particle", particle_particle);
+  inter("particle_wall", particle_wall);
+  e << YAML::Key << "gravity" << YAML::Value << gravity;
+  e << YAML::Key << "run" << YAML::Value << YAML::BeginMap;
+  e << YAML::Key << "seed" << YAML::Value << (unsigned long long)seed;
+  e << YAML::Key << "threads" << YAML::Value << threads;
+  e << YAML::Key << "time_step" << YAML::Value << time_step;
+  e << YAML::Key << "time_step_safety" << YAML::Value << time_step_safety;
+  e << YAML::Key << "settle_ke_per_particle" << YAML::Value << settle_ke_per_particle;
+  e << YAML::Key << "stop_ke_per_particle" << YAML::Value << stop_ke_per_particle;
+  e << YAML::Key << "min_settle_time" << YAML::Value << min_settle_time;
+  e << YAML::Key << "stall_time" << YAML::Value << stall_time;
+  e << YAML::Key << "max_time" << YAML::Value << max_time;
+  e << YAML::Key << "check_interval" << YAML::Value << check_interval;
+  e << YAML::Key << "progress_interval" << YAML::Value << progress_interval;
+  e << YAML::EndMap;
+  e << YAML::Key << "measure" << YAML::Value << YAML::BeginMap;
+  e << YAML::Key << "num_sections" << YAML::Value << measure.num_sections;
+  e << YAML::Key << "section_half_thickness_d50" << YAML::Value << measure.section_half_thickness_d50;
+  e << YAML::Key << "bin_width_d50" << YAML::Value << measure.bin_width_d50;
+  e << YAML::Key << "crop_top_d50" << YAML::Value << measure.crop_top_d50;
+  e << YAML::Key << "crop_bottom_d50" << YAML::Value << measure.crop_bottom_d50;
+  e << YAML::Key << "min_fit_fraction" << YAML::Value << measure.min_fit_fraction;
+  e << YAML::Key << "welsch_c" << YAML::Value << measure.welsch_c;
+  e << YAML::Key << "max_iterations" << YAML::Value << measure.max_iterations;
+  e << YAML::Key << "tolerance" << YAML::Value << measure.tolerance;
+  e << YAML::Key << "min_points_per_side" << YAML::Value << measure.min_points_per_side;
+  e << YAML::EndMap;
+  e << YAML::Key << "output" << YAML::Value << YAML::BeginMap;
+  e << YAML::Key << "dir" << YAML::Value << output_dir;
+  e << YAML::Key << "vtk_interval" << YAML::Value << vtk_interval;
+  e << YAML::EndMap;
+  e << YAML::EndMap;
+  return std::string(e.c_str()) + "\n";
+}
+
+std::vector<std::string> AorConfig::parameter_names() {
+  std::vector<std::string> v = interaction_keys();
+  for (const auto& k : interaction_keys()) v.push_back("wall_" + k);
+  for (const char* k : {"static_friction", "wall_static_friction", "youngs_modulus", "poisson_ratio",
+                        "density", "gravity", "d50", "particles"})
+    v.push_back(k);
+  return v;
+}
+
+void AorConfig::set_parameter(const std::string& name, double value) {
+  ParamRef r = param_ref(*this, name);
+  if (!r.value && !r.count) {
+    std::string list;
+    for (const auto& n : parameter_names()) list += (list.empty() ? "" : ", ") + n;
+    throw std::invalid_argument("unknown parameter '" + name + "' (valid names: " + list + ")");
+  }
+  if (!finite(value)) bad(name, "must be a finite number (got " + fmt(value, 10) + ")");
+  if (r.count) {
+    if (!(value >= 1 && value == std::floor(value) && value < 1e9))
+      bad(name, "must be a whole number >= 1 (got " + fmt(value, 10) + ")");
+    *r.count = std::size_t(value);
+    return;
+  }
+  const double old = *r.value;
+  *r.value = value;
+  try {
+    if (r.check == "particle_particle") particle_particle.validate("particle_particle");
+    else if (r.check == "particle_wall") particle_wall.validate("particle_wall");
+    else if (r.check == "material") material.validate("material");
+    else if (r.check == "gravity") positive(gravity, "gravity", "m/s^2");
+    else if (r.check == "d50") positive(d50, "d50", "m");
+  } catch (const std::invalid_argument& e) {
+    *r.value = old;
+    throw std::invalid_argument(name + " = " + fmt(value, 10) + " rejected: " + e.what());
+  }
+}
+
+double AorConfig::get_parameter(const std::string& name) const {
+  AorConfig& self = const_cast<AorConfig&>(*this);
+  ParamRef r = param_ref(self, name);
+  if (r.count) return double(*r.count);
+  if (r.value) return *r.value;
+  std::string list;
+  for (const auto& n : parameter_names()) list += (list.empty() ? "" : ", ") + n;
+  throw std::invalid_argument("unknown parameter '" + name + "' (valid names: " + list + ")");
+}
+
+void AorConfig::validate() const {
+  require(std::find(std::begin(kMethods), std::end(kMethods), method) != std::end(kMethods), "method",
+          "must be funnel, funnel_lifted or cylinder_lift (got '" + method + "')");
+  positive(funnel_outlet_diameter, "geometry.funnel_outlet_diameter", "m");
+  positive(funnel_top_diameter, "geometry.funnel_top_diameter", "m");
+  positive(funnel_cone_height, "geometry.funnel_cone_height", "m");
+  non_negative(funnel_cylinder_height, "geometry.funnel_cylinder_height", "m");
+  positive(funnel_height, "geometry.funnel_height", "m");
+  positive(lift_gap_diameters, "geometry.lift_gap_diameters", "d50");
+  positive(plate_diameter, "geometry.plate_diameter", "m");
+  positive(cylinder_diameter, "geometry.cylinder_diameter", "m");
+  positive(cylinder_height, "geometry.cylinder_height", "m");
+  positive(lift_speed, "geometry.lift_speed", "m/s");
+  require(funnel_top_diameter >= funnel_outlet_diameter, "geometry.funnel_top_diameter",
+          "must be >= funnel_outlet_diameter");
+  positive(d50, "particles.d50", "m");
+  require(particles >= 10, "particles.count", "must be >= 10");
+  require(shape == "sphere" || fs::exists(resolve_path(shape)), "particles.shape",
+          "must be 'sphere' or the path of a clump template YAML (not found: '" + shape + "')");
+  require(shape == "sphere" || size_distribution_yaml.empty(), "particles.size_distribution",
+          "clump shapes are scaled to d50; a size distribution is supported for spheres only");
+  require(fill_method == "lattice" || fill_method == "random" || fill_method == "auto", "particles.fill_method",
+          "must be lattice, random or auto (got '" + fill_method + "')");
+  require(finite(fill_max_volume_fraction) && fill_max_volume_fraction > 0 && fill_max_volume_fraction <= 0.6,
+          "particles.fill_max_volume_fraction", "must lie in (0, 0.6]");
+  const SizeDistribution psd = config_psd(*this);
+  const double dmax = psd.max();
+  if (method == "cylinder_lift") {
+    require(cylinder_diameter > 2 * dmax, "geometry.cylinder_diameter", "must exceed two particle diameters");
+    require(plate_diameter > cylinder_diameter, "geometry.plate_diameter", "must exceed cylinder_diameter");
+  } else {
+    require(funnel_outlet_diameter > 2 * dmax, "geometry.funnel_outlet_diameter",
+            "must exceed two of the largest particle diameters (" + fmt(dmax, 6) + " m)");
+    require(plate_diameter > funnel_outlet_diameter, "geometry.plate_diameter",
+            "must exceed funnel_outlet_diameter");
+    if (method == "funnel")
+      require(funnel_height > dmax, "geometry.funnel_height", "must exceed the largest particle diameter");
+  }
+  material.validate("material");
+  wall_material.validate("wall_material");
+  particle_particle.validate("particle_particle");
+  particle_wall.validate("particle_wall");
+  try {
+    ContactModel m(contact);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("contact: ") + e.what());
+  }
+  positive(gravity, "gravity", "m/s^2");
+  require(threads >= 1, "run.threads", "must be >= 1");
+  non_negative(time_step, "run.time_step", "s, 0 = automatic");
+  require(finite(time_step_safety) && time_step_safety > 0 && time_step_safety <= 0.5, "run.time_step_safety",
+          "must lie in (0, 0.5]");
+  positive(settle_ke_per_particle, "run.settle_ke_per_particle", "J");
+  positive(stop_ke_per_particle, "run.stop_ke_per_particle", "J");
+  non_negative(min_settle_time, "run.min_settle_time", "s");
+  positive(stall_time, "run.stall_time", "s");
+  positive(max_time, "run.max_time", "s");
+  positive(check_interval, "run.check_interval", "s");
+  positive(progress_interval, "run.progress_interval", "s");
+  non_negative(vtk_interval, "output.vtk_interval", "s, 0 = final frame only");
+  const AorMeasureOptions& o = measure;
+  require(o.num_sections >= 1, "measure.num_sections", "must be >= 1");
+  positive(o.section_half_thickness_d50, "measure.section_half_thickness_d50", "d50");
+  positive(o.bin_width_d50, "measure.bin_width_d50", "d50");
+  non_negative(o.crop_top_d50, "measure.crop_top_d50", "d50");
+  non_negative(o.crop_bottom_d50, "measure.crop_bottom_d50", "d50");
+  require(finite(o.min_fit_fraction) && o.min_fit_fraction > 0 && o.min_fit_fraction < 1,
+          "measure.min_fit_fraction", "must lie in (0, 1)");
+  positive(o.welsch_c, "measure.welsch_c", "-");
+  require(o.max_iterations >= 1, "measure.max_iterations", "must be >= 1");
+  positive(o.tolerance, "measure.tolerance", "-");
+  require(o.min_points_per_side >= 2, "measure.min_points_per_side", "must be >= 2");
+}
+
+// ============================================================================ progress lines
+std::string format_aor_progress_line(const AorProgress& p) {
+  std::ostringstream s;
+  s.precision(9);
+  s << "PROGRESS phase=" << (p.phase.empty() ? "?" : p.phase) << " t=" << p.simulated_time
+    << " ke=" << p.kinetic_energy << " particles=" << p.particles << " settled=" << p.settled
+    << " fraction=" << p.fraction_done;
+  return s.str();
+}
+
+bool parse_aor_progress_line(const std::string& line, AorProgress& out) {
+  static const std::string tag = "PROGRESS ";
+  if (line.compare(0, tag.size(), tag) != 0) return false;
+  std::istringstream in(line.substr(tag.size()));
+  std::string tok;
+  AorProgress p;
+  int seen = 0;
+  while (in >> tok) {
+    const auto eq = tok.find('=');
+    if (eq == std::string::npos) return false;
+    const std::string k = tok.substr(0, eq), v = tok.substr(eq + 1);
+    char* end = nullptr;
+    if (k == "phase") {
+      p.phase = v;
+      seen |= 1;
+      continue;
+    }
+    const double x = std::strtod(v.c_str(), &end);
+    if (v.empty() || *end != '\0') return false;
+    if (k == "t") p.simulated_time = x, seen |= 2;
+    else if (k == "ke") p.kinetic_energy = x, seen |= 4;
+    else if (k == "particles") p.particles = std::size_t(x), seen |= 8;
+    else if (k == "settled") p.settled = std::size_t(x), seen |= 16;
+    else if (k == "fraction") p.fraction_done = x, seen |= 32;
+  }
+  if (seen != 63) return false;
+  out = p;
+  return true;
+}
+
+// ============================================================================== result files
+void write_aor_result_yaml(const AorResult& r, const std::string& path) {
+  YAML::Emitter e;
+  e.SetDoublePrecision(17);
+  e << YAML::BeginMap;
+  e << YAML::Key << "ok" << YAML::Value << r.ok;
+  e << YAML::Key << "error" << YAML::Value << r.error;
+  e << YAML::Key << "angle_deg" << YAML::Value << r.angle_deg;
+  e << YAML::Key << "angle_std_deg" << YAML::Value << r.angle_std_deg;
+  e << YAML::Key << "particles" << YAML::Value << (unsigned long long)r.particles;
+  e << YAML::Key << "simulated_time" << YAML::Value << r.simulated_time;
+  e << YAML::Key << "wall_time" << YAML::Value << r.wall_time;
+  e << YAML::Key << "steps" << YAML::Value << (unsigned long long)r.steps;
+  e << YAML::Key << "warnings" << YAML::Value << YAML::BeginSeq;
+  for (const auto& w : r.warnings) e << w;
+  e << YAML::EndSeq;
+  e << YAML::Key << "metrics" << YAML::Value << YAML::BeginMap;
+  for (const auto& kv : r.metrics) e << YAML::Key << kv.first << YAML::Value << kv.second;
+  e << YAML::EndMap;
+  const AorMeasurement& m = r.measurement;
+  e << YAML::Key << "measurement" << YAML::Value << YAML::BeginMap;
+  e << YAML::Key << "mean_deg" << YAML::Value << m.mean_deg;
+  e << YAML::Key << "std_deg" << YAML::Value << m.std_deg;
+  e << YAML::Key << "profile_angle_deg" << YAML::Value << m.profile_angle_deg;
+  e << YAML::Key << "d50_m" << YAML::Value << m.d50_m;
+  e << YAML::Key << "apex_z_m" << YAML::Value << m.apex_z_m;
+  e << YAML::Key << "pile_height_m" << YAML::Value << m.pile_height_m;
+  e << YAML::Key << "crop_top_m" << YAML::Value << m.crop_top_m;
+  e << YAML::Key << "crop_bottom_m" << YAML::Value << m.crop_bottom_m;
+  e << YAML::Key << "fit_z_min_m" << YAML::Value << m.fit_z_min_m;
+  e << YAML::Key << "fit_z_max_m" << YAML::Value << m.fit_z_max_m;
+  e << YAML::Key << "crop_reduced" << YAML::Value << m.crop_reduced;
+  e << YAML::Key << "n_particles" << YAML::Value << (unsigned long long)m.n_particles;
+  e << YAML::Key << "n_particles_above_plate" << YAML::Value << (unsigned long long)m.n_particles_above_plate;
+  e << YAML::Key << "n_sections" << YAML::Value << m.n_sections;
+  e << YAML::Key << "n_sides_total" << YAML::Value << m.n_sides_total;
+  e << YAML::Key << "n_sides_fitted" << YAML::Value << m.n_sides_fitted;
+  e << YAML::Key << "n_sides_skipped" << YAML::Value << m.n_sides_skipped;
+  e << YAML::Key << "representative_section" << YAML::Value << m.representative_section;
+  e << YAML::Key << "representative_azimuth_rad" << YAML::Value << m.representative_azimuth_rad;
+  e << YAML::Key << "side_angles_deg" << YAML::Value << YAML::Flow << m.side_angles_deg;
+  e << YAML::Key << "warnings" << YAML::Value << YAML::BeginSeq;
+  for (const auto& w : m.warnings) e << w;
+  e << YAML::EndSeq;
+  e << YAML::Key << "sides" << YAML::Value << YAML::BeginSeq;
+  for (const auto& s : m.sides) {
+    e << YAML::Flow << YAML::BeginMap;
+    e << YAML::Key << "section" << YAML::Value << s.section << YAML::Key << "side" << YAML::Value << s.side;
+    e << YAML::Key << "azimuth_rad" << YAML::Value << s.azimuth_rad;
+    e << YAML::Key << "slope" << YAML::Value << s.slope << YAML::Key << "intercept_m" << YAML::Value << s.intercept_m;
+    e << YAML::Key << "angle_deg" << YAML::Value << s.angle_deg;
+    e << YAML::Key << "r_min_m" << YAML::Value << s.r_min_m << YAML::Key << "r_max_m" << YAML::Value << s.r_max_m;
+    e << YAML::Key << "n_points" << YAML::Value << s.n_points << YAML::Key << "n_inliers" << YAML::Value << s.n_inliers;
+    e << YAML::Key << "iterations" << YAML::Value << s.iterations << YAML::Key << "converged" << YAML::Value
+      << s.converged;
+    e << YAML::EndMap;
+  }
+  e << YAML::EndSeq;
+  e << YAML::Key << "profile" << YAML::Value << YAML::BeginSeq;
+  for (const auto& p : m.profile) e << YAML::Flow << YAML::BeginSeq << p.first << p.second << YAML::EndSeq;
+  e << YAML::EndSeq;
+  e << YAML::EndMap;
+  e << YAML::EndMap;
+  const fs::path fp(path);
+  if (fp.has_parent_path()) fs::create_directories(fp.parent_path());
+  const std::string tmp = path + ".tmp" + std::to_string(::getpid());
+  {
+    std::ofstream f(tmp);
+    if (!f) throw std::runtime_error(path + ": cannot write the result file");
+    f << e.c_str() << "\n";
+    if (!f) throw std::runtime_error(path + ": write failed");
+  }
+  fs::rename(tmp, path);  // readers never see half a file
+}
+
+AorResult read_aor_result_yaml(const std::string& path) {
+  YAML::Node n;
+  try {
+    n = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw std::runtime_error(path + ": cannot read the result file: " + e.what());
+  }
+  AorResult r;
+  try {
+    auto d = [](const YAML::Node& x, double def = 0) { return x ? x.as<double>() : def; };
+    r.ok = n["ok"].as<bool>();
+    if (n["error"]) r.error = n["error"].as<std::string>();
+    r.angle_deg = d(n["angle_deg"]);
+    r.angle_std_deg = d(n["angle_std_deg"]);
+    r.particles = n["particles"] ? n["particles"].as<std::size_t>() : 0;
+    r.simulated_time = d(n["simulated_time"]);
+    r.wall_time = d(n["wall_time"]);
+    r.steps = n["steps"] ? n["steps"].as<std::uint64_t>() : 0;
+    if (n["warnings"])
+      for (const auto& w : n["warnings"]) r.warnings.push_back(w.as<std::string>());
+    if (n["metrics"])
+      for (const auto& kv : n["metrics"]) r.metrics[kv.first.as<std::string>()] = kv.second.as<double>();
+    const YAML::Node m = n["measurement"];
+    if (m) {
+      AorMeasurement& a = r.measurement;
+      a.mean_deg = d(m["mean_deg"]);
+      a.std_deg = d(m["std_deg"]);
+      a.profile_angle_deg = d(m["profile_angle_deg"]);
+      a.d50_m = d(m["d50_m"]);
+      a.apex_z_m = d(m["apex_z_m"]);
+      a.pile_height_m = d(m["pile_height_m"]);
+      a.crop_top_m = d(m["crop_top_m"]);
+      a.crop_bottom_m = d(m["crop_bottom_m"]);
+      a.fit_z_min_m = d(m["fit_z_min_m"]);
+      a.fit_z_max_m = d(m["fit_z_max_m"]);
+      a.crop_reduced = m["crop_reduced"] && m["crop_reduced"].as<bool>();
+      a.n_particles = m["n_particles"] ? m["n_particles"].as<std::size_t>() : 0;
+      a.n_particles_above_plate = m["n_particles_above_plate"] ? m["n_particles_above_plate"].as<std::size_t>() : 0;
+      a.n_sections = m["n_sections"] ? m["n_sections"].as<int>() : 0;
+      a.n_sides_total = m["n_sides_total"] ? m["n_sides_total"].as<int>() : 0;
+      a.n_sides_fitted = m["n_sides_fitted"] ? m["n_sides_fitted"].as<int>() : 0;
+      a.n_sides_skipped = m["n_sides_skipped"] ? m["n_sides_skipped"].as<int>() : 0;
+      a.representative_section = m["representative_section"] ? m["representative_section"].as<int>() : -1;
+      a.representative_azimuth_rad = d(m["representative_azimuth_rad"]);
+      if (m["side_angles_deg"]) a.side_angles_deg = m["side_angles_deg"].as<std::vector<double>>();
+      if (m["warnings"])
+        for (const auto& w : m["warnings"]) a.warnings.push_back(w.as<std::string>());
+      if (m["sides"])
+        for (const auto& s : m["sides"]) {
+          AorSideFit f;
+          f.section = s["section"].as<int>();
+          f.side = s["side"].as<int>();
+          f.azimuth_rad = s["azimuth_rad"].as<double>();
+          f.slope = s["slope"].as<double>();
+          f.intercept_m = s["intercept_m"].as<double>();
+          f.angle_deg = s["angle_deg"].as<double>();
+          f.r_min_m = s["r_min_m"].as<double>();
+          f.r_max_m = s["r_max_m"].as<double>();
+          f.n_points = s["n_points"].as<int>();
+          f.n_inliers = s["n_inliers"].as<int>();
+          f.iterations = s["iterations"].as<int>();
+          f.converged = s["converged"].as<bool>();
+          a.sides.push_back(f);
+        }
+      if (m["profile"])
+        for (const auto& p : m["profile"]) a.profile.emplace_back(p[0].as<double>(), p[1].as<double>());
+    }
+  } catch (const YAML::Exception& e) {
+    throw std::runtime_error(path + ": malformed result file: " + e.what());
+  }
+  return r;
+}
+
+std::string find_aor_tool(std::vector<std::string>* searched) {
+  std::vector<std::string> cand;
+  if (const char* b = std::getenv("REGOLITH_BIN_DIR"); b && *b) cand.push_back(std::string(b) + "/regolith_aor");
+  const std::string exe = current_executable_path();
+  if (!exe.empty()) {
+    const std::string dir = fs::path(exe).parent_path().string();
+    cand.push_back(dir + "/regolith_aor");
+    cand.push_back(dir + "/devel/lib/regolith/regolith_aor");
+    cand.push_back(dir + "/bin/regolith_aor");
+  }
+  if (searched) *searched = cand;
+  for (const auto& c : cand)
+    if (is_executable_file(c)) return c;
+  return {};
+}
+
+// ================================================================================== the run
+namespace {
+
+enum class Phase { Settle, Discharge, Rest, Done };
+const char* phase_name(Phase p) {
+  switch (p) {
+    case Phase::Settle: return "settle";
+    case Phase::Discharge: return "discharge";
+    case Phase::Rest: return "rest";
+    case Phase::Done: return "measure";
+  }
+  return "?";
+}
+
+// Uniformly distributed rotation from three unit numbers (Shoemake).
+Quat random_rotation(std::mt19937_64& rng) {
+  const double u1 = SizeDistribution::unit(rng()), u2 = SizeDistribution::unit(rng()),
+               u3 = SizeDistribution::unit(rng());
+  const double a = std::sqrt(1 - u1), b = std::sqrt(u1);
+  return Quat(b * std::cos(2 * kPi * u3), a * std::sin(2 * kPi * u2), a * std::cos(2 * kPi * u2),
+              b * std::sin(2 * kPi * u3));
+}
+
+class Runner {
+ public:
+  Runner(const AorConfig& c, const AorProgressFn& fn, AorResult& r) : c_(c), progress_(fn), res_(r) {}
+
+  void run() {
+    build();
+    loop();
+    measure();
+    emit(Phase::Done, true);
+  }
+
+  void write_outputs() {
+    if (c_.output_dir.empty()) return;
+    const std::string dir = c_.output_dir;
+    try {
+      fs::create_directories(dir);
+      {
+        std::ofstream f(dir + "/config.yaml");
+        f << c_.to_yaml();
+      }
+      if (measured_) {
+        res_.measurement.write_profile_csv(dir + "/profile.csv");
+        res_.measurement.write_section_csv(dir + "/section.csv");
+        plot(dir + "/section.csv", dir + "/section.png");
+      }
+      if (world_ && world_->initialised()) {
+        if (!vtk_) vtk_ = std::make_unique<VtkSeries>(dir + "/vtk");
+        if (vtk_last_time_ != world_->time()) vtk_->write(*world_);
+      }
+    } catch (const std::exception& e) {
+      res_.warnings.push_back(std::string("output: ") + e.what());
+    }
+  }
+
+ private:
+  // ---------------------------------------------------------------- set-up
+  void build() {
+    WorldSettings s;
+    s.gravity = Vec3(0, 0, -c_.gravity);
+    s.time_step = c_.time_step;
+    s.time_step_safety = c_.time_step_safety;
+    s.threads = c_.threads;
+    world_ = std::make_unique<World>(s);
+    World& w = *world_;
+    Material pm = c_.material, wm = c_.wall_material;
+    if (wm.name == pm.name) wm.name += "_wall";
+    mp_ = w.materials().add(pm);
+    mw_ = w.materials().add(wm);
+    w.materials().set_default_interaction(c_.particle_particle);
+    w.materials().set_interaction(mp_, mp_, c_.particle_particle);
+    w.materials().set_interaction(mp_, mw_, c_.particle_wall);
+    w.materials().set_interaction(mw_, mw_, c_.particle_wall);
+    w.set_contact_model(c_.contact);
+
+    SizeDistribution psd = config_psd(c_);
+    d50_ = c_.size_distribution_yaml.empty() ? c_.d50 : psd.d50();
+    double unit_volume = kPi / 6 * psd.moment(3);  // mean volume of one filled sphere
+    if (c_.shape != "sphere") {
+      ClumpTemplate t = ClumpTemplate::load(resolve_path(c_.shape));
+      tmpl_ = t.scaled(c_.d50 / t.equivalent_diameter());
+      double br = 0;
+      for (std::size_t k = 0; k < tmpl_.offsets.size(); ++k) br = std::max(br, tmpl_.offsets[k].norm() + tmpl_.radii[k]);
+      br = std::max(br, tmpl_.bounding_radius);
+      psd = SizeDistribution::monodisperse(2 * br * 1.0001);
+      unit_volume = kPi / 6 * std::pow(2 * br, 3);
+      clumps_ = true;
+    }
+    dmax_ = psd.max();
+    plate_r_ = 0.5 * c_.plate_diameter;
+    auto& plate = w.emplace_wall<PlaneWall>(Vec3::Zero(), Vec3(0, 0, 1), plate_r_);
+    plate.name = "plate";
+    plate.material = mw_;
+    if (clumps_) {
+      // Clumps cannot be deleted by the world: the ones that leave the plate land here.
+      auto& catcher = w.emplace_wall<PlaneWall>(Vec3(0, 0, -10 * dmax_), Vec3(0, 0, 1));
+      catcher.name = "catch";
+      catcher.material = mw_;
+    }
+    const double needed = double(c_.particles) * unit_volume / c_.fill_max_volume_fraction;
+    InsertionOptions io;
+    io.count = c_.particles;
+    io.seed = c_.seed;
+    io.method = c_.fill_method == "lattice"  ? InsertionOptions::Method::Lattice
+                : c_.fill_method == "random" ? InsertionOptions::Method::Random
+                                             : InsertionOptions::Method::Auto;
+    io.bottom_up = true;
+    io.gap = 0.01 * dmax_;
+    InsertionResult ins;
+    if (c_.method == "cylinder_lift") {
+      const double rc = 0.5 * c_.cylinder_diameter;
+      double h = c_.cylinder_height;
+      const double cap = kPi * rc * rc * h;
+      if (needed > cap) h = needed / (kPi * rc * rc);
+      ins = fill_extending([&](double hh) { return Region::cylinder(Vec3::Zero(), rc, hh); }, h, psd, io);
+      if (h > c_.cylinder_height * (1 + 1e-12))
+        res_.warnings.push_back("cylinder extended from " + fmt(c_.cylinder_height, 4) + " m to " + fmt(h, 4) +
+                                " m to hold " + std::to_string(c_.particles) + " particles");
+      auto& cyl = w.emplace_wall<CylinderWall>(Vec3::Zero(), Vec3(0, 0, 1), rc, true, 0.0, h);
+      cyl.name = "cylinder";
+      cyl.material = mw_;
+      cylinder_ = &cyl;
+      outlet_z_ = std::numeric_limits<double>::infinity();
+    } else {
+      const double H = c_.method == "funnel_lifted" ? c_.lift_gap_diameters * d50_ : c_.funnel_height;
+      const double ro = 0.5 * c_.funnel_outlet_diameter, rt = 0.5 * c_.funnel_top_diameter;
+      const double hc = c_.funnel_cone_height;
+      double hz = c_.funnel_cylinder_height;
+      const double cap = kPi * hc * (ro * ro + ro * rt + rt * rt) / 3 + kPi * rt * rt * hz;
+      if (needed > cap) hz += (needed - cap) / (kPi * rt * rt);
+      ins = fill_extending([&](double hh) { return Region::funnel(Vec3(0, 0, H), ro, rt, hc, hh); }, hz, psd, io);
+      if (hz > c_.funnel_cylinder_height * (1 + 1e-12))
+        res_.warnings.push_back("funnel cylinder extended from " + fmt(c_.funnel_cylinder_height, 4) + " m to " +
+                                fmt(hz, 4) + " m to hold " + std::to_string(c_.particles) + " particles");
+      if (c_.funnel_outlet_diameter < 5 * dmax_)
+        res_.warnings.push_back("funnel outlet is only " + fmt(c_.funnel_outlet_diameter / dmax_, 3) +
+                                " particle diameters wide: the flow may arch and stop");
+      auto& cone = w.emplace_wall<ConeWall>(Vec3(0, 0, H), Vec3(0, 0, 1), 0.0, ro, hc, rt, true);
+      cone.name = "funnel_cone";
+      funnel_.push_back(&cone);
+      if (hz > 0) {
+        auto& cyl = w.emplace_wall<CylinderWall>(Vec3(0, 0, H + hc), Vec3(0, 0, 1), rt, true, 0.0, hz);
+        cyl.name = "funnel_cylinder";
+        funnel_.push_back(&cyl);
+      }
+      auto& lid = w.emplace_wall<PlaneWall>(Vec3(0, 0, H + hc + hz), Vec3(0, 0, -1), rt + dmax_);
+      lid.name = "funnel_lid";
+      funnel_.push_back(&lid);
+      auto& capw = w.emplace_wall<PlaneWall>(Vec3(0, 0, H), Vec3(0, 0, 1), ro + dmax_);
+      capw.name = "cap";
+      cap_ = &capw;
+      funnel_.push_back(&capw);
+      for (Wall* f : funnel_) f->material = mw_;
+      outlet_z_ = H;
+    }
+    if (!ins.complete())
+      throw std::runtime_error("fill: only " + std::to_string(ins.placed()) + " of " + std::to_string(c_.particles) +
+                               " particles placed: " + ins.shortfall);
+    if (clumps_) {
+      ClumpSet& cs = ClumpSet::of(w);
+      cs.set_threads(c_.threads);
+      const int ti = cs.add_template(tmpl_);
+      std::mt19937_64 rng(c_.seed ^ 0x9e3779b97f4a7c15ull);
+      for (std::size_t k = 0; k < ins.placed(); ++k) cs.add(w, ti, mp_, ins.x[k], random_rotation(rng));
+      units_ = ins.placed();
+    } else {
+      add_to_world(w, ins, mp_);
+    }
+    w.initialise();
+    res_.metrics["time_step_s"] = w.dt();
+  }
+
+  template <class MakeRegion>
+  InsertionResult fill_extending(MakeRegion make, double& h, const SizeDistribution& psd, const InsertionOptions& io) {
+    InsertionResult ins;
+    for (int attempt = 0; attempt < 6; ++attempt) {
+      ins = fill_region(make(h), psd, io);
+      if (ins.complete()) return ins;
+      h = h * 1.35 + dmax_;
+    }
+    return ins;
+  }
+
+  // ---------------------------------------------------------------- observables
+  std::size_t units() const {
+    if (!clumps_) return world_->particles().size();
+    return units_;
+  }
+  // Kinetic energy of the stop criterion, per particle (per clump). Spin about the vertical is left
+  // out for free spheres: no contact law here resists twisting, so a lone sphere on the plate can
+  // spin in place forever without moving; it is no sign of a pile that is still forming.
+  double criterion_ke() const {
+    if (clumps_) return world_->kinetic_energy();
+    const Particles& p = world_->particles();
+    double e = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const Vec3& w = p.w[i];
+      e += 0.5 * p.mass[i] * p.v[i].squaredNorm() + 0.5 * p.inertia[i] * (w.x() * w.x() + w.y() * w.y());
+    }
+    return e;
+  }
+  double ke_per_unit() const { return criterion_ke() / double(std::max<std::size_t>(units(), 1)); }
+  std::size_t count_in_source() const {
+    const Particles& p = world_->particles();
+    std::size_t n = 0;
+    if (cylinder_) {
+      for (std::size_t i = 0; i < p.size(); ++i) n += p.x[i].z() > cylinder_bottom() ? 1 : 0;
+    } else {
+      for (std::size_t i = 0; i < p.size(); ++i) n += p.x[i].z() > outlet_z_ ? 1 : 0;
+    }
+    return n;
+  }
+  double cylinder_bottom() const { return cylinder_->axis_point().z() + cylinder_->z0(); }
+  double top_of_particles() const {
+    const Particles& p = world_->particles();
+    double t = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) t = std::max(t, p.x[i].z() + p.radius[i]);
+    return t;
+  }
+  std::size_t count_slow() const {
+    const Particles& p = world_->particles();
+    std::size_t n = 0;
+    for (const auto& v : p.v) n += v.squaredNorm() < 1e-4 ? 1 : 0;  // below 1 cm/s
+    return n;
+  }
+  // Highest resting particle top below the funnel outlet (funnel_lifted).
+  double pile_tip() const {
+    const Particles& p = world_->particles();
+    const double gap = c_.lift_gap_diameters * d50_;
+    const double vslow = std::max(0.02, 0.25 * std::sqrt(2 * c_.gravity * gap));
+    double tip = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (p.x[i].z() > outlet_z_ - 0.5 * dmax_ || p.contacts[i] == 0) continue;
+      if (p.v[i].squaredNorm() > vslow * vslow) continue;
+      tip = std::max(tip, p.x[i].z() + p.radius[i]);
+    }
+    return tip;
+  }
+
+  void remove_lost() {
+    const Particles& p = world_->particles();
+    const double zlim = -2 * dmax_;
+    std::size_t lost = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) lost += (p.x[i].z() < zlim && p.body[i] < 0) ? 1 : 0;
+    if (lost) lost_ += world_->remove_particles_if_not([&](std::size_t i) { return p.x[i].z() >= zlim; });
+    if (world_->particles().size() == 0) throw std::runtime_error("every particle left the plate");
+  }
+
+  void set_funnel_velocity(double vz) {
+    for (Wall* f : funnel_) f->velocity = Vec3(0, 0, vz);
+  }
+
+  void emit(Phase ph, bool force = false) {
+    if (!progress_) return;
+    AorProgress p;
+    p.phase = phase_name(ph);
+    p.simulated_time = world_->time();
+    p.kinetic_energy = world_->kinetic_energy();
+    p.particles = world_->particles().size();
+    p.settled = count_slow();
+    double f = 0;
+    switch (ph) {
+      case Phase::Settle: f = 0.05 * std::min(1.0, world_->time() / std::max(2 * c_.min_settle_time, 0.05)); break;
+      case Phase::Discharge:
+        f = 0.05 + 0.8 * (source0_ > 0 ? 1.0 - double(source_last_) / double(source0_) : 0.0);
+        break;
+      case Phase::Rest: {
+        const double ke = ke_per_unit();
+        double x = 0;
+        if (ke_rest0_ > c_.stop_ke_per_particle && ke > 0)
+          x = std::log(ke_rest0_ / ke) / std::log(ke_rest0_ / c_.stop_ke_per_particle);
+        f = 0.85 + 0.14 * std::clamp(x, 0.0, 1.0);
+        break;
+      }
+      case Phase::Done: f = 0.99; break;
+    }
+    f = std::max(f, std::min(0.99, world_->time() / c_.max_time));
+    fraction_ = std::max(fraction_, std::min(f, 0.99));
+    p.fraction_done = force && ph == Phase::Done ? 1.0 : fraction_;
+    progress_(p);
+  }
+
+  // ---------------------------------------------------------------- phases
+  void loop() {
+    World& w = *world_;
+    const double dt = w.dt();
+    const std::uint64_t check_every = std::max<std::uint64_t>(1, std::uint64_t(std::llround(c_.check_interval / dt)));
+    const std::uint64_t progress_every =
+        std::max<std::uint64_t>(1, std::uint64_t(std::llround(c_.progress_interval / dt)));
+    Phase ph = Phase::Settle;
+    double phase_start = 0, last_change = 0;
+    int below = 0;
+    double next_vtk = c_.vtk_interval > 0 ? 0 : std::numeric_limits<double>::infinity();
+    if (!c_.output_dir.empty() && c_.vtk_interval > 0) vtk_ = std::make_unique<VtkSeries>(c_.output_dir + "/vtk");
+    if (progress_) {
+      AorProgress p;
+      p.phase = "fill";
+      p.particles = w.particles().size();
+      progress_(p);
+    }
+    bool terminated = false;
+    std::uint64_t k = 0;
+    while (ph != Phase::Done) {
+      if (w.time() >= c_.max_time) {
+        std::ostringstream m;
+        m << "max_time " << c_.max_time << " s reached in phase '" << phase_name(ph)
+          << "' before the kinetic-energy criterion (KE per particle " << ke_per_unit() << " J, threshold "
+          << (ph == Phase::Settle ? c_.settle_ke_per_particle : c_.stop_ke_per_particle)
+          << " J); the pile is measured as it is";
+        res_.warnings.push_back(m.str());
+        break;
+      }
+      if (w.time() >= next_vtk && vtk_) {
+        vtk_->write(w);
+        vtk_last_time_ = w.time();
+        next_vtk += c_.vtk_interval;
+      }
+      w.step();
+      ++k;
+      if (k % check_every == 0) {
+        remove_lost();
+        const double t = w.time();
+        const double ke = ke_per_unit();
+        switch (ph) {
+          case Phase::Settle:
+            below = (t - phase_start >= c_.min_settle_time && ke < c_.settle_ke_per_particle) ? below + 1 : 0;
+            if (below >= 2) {
+              res_.metrics["settle_end_time_s"] = t;
+              open_source();
+              source0_ = source_last_ = count_in_source();
+              ph = Phase::Discharge;
+              phase_start = last_change = t;
+              below = 0;
+            }
+            break;
+          case Phase::Discharge: {
+            const std::size_t n = count_in_source();
+            if (n != source_last_) {
+              source_last_ = n;
+              last_change = t;
+            }
+            if (cylinder_) {
+              if (cylinder_->enabled && cylinder_bottom() > top_of_particles() + 0.5 * dmax_) {
+                cylinder_->enabled = false;
+                cylinder_->velocity = Vec3::Zero();
+                source_last_ = 0;
+              }
+              if (!cylinder_->enabled) to_rest(ph, t, ke);
+            } else {
+              if (c_.method == "funnel_lifted") steer_funnel();
+              if (n == 0 || t - last_change >= c_.stall_time) {
+                if (n > 0) stalled_ = true;
+                set_funnel_velocity(0);
+                to_rest(ph, t, ke);
+              }
+            }
+            break;
+          }
+          case Phase::Rest:
+            if (!cylinder_) {
+              const std::size_t n = count_in_source();
+              if (n != source_last_) source_last_ = n;
+            }
+            below = ke < c_.stop_ke_per_particle ? below + 1 : 0;
+            if (below >= 2) {
+              terminated = true;
+              ph = Phase::Done;
+            }
+            break;
+          case Phase::Done: break;
+        }
+      }
+      if (k % progress_every == 0 && ph != Phase::Done) emit(ph);
+    }
+    res_.metrics["terminated_on_ke"] = terminated ? 1 : 0;
+    res_.metrics["kinetic_energy_per_particle_j"] = ke_per_unit();
+    res_.metrics["particles_lost"] = double(lost_);
+    if (!cylinder_) {
+      const std::size_t n = count_in_source();
+      res_.metrics["particles_in_funnel"] = double(n);
+      res_.metrics["funnel_outlet_height_m"] = outlet_z_;
+      if (n > 0 && ph == Phase::Done)
+        res_.warnings.push_back(std::to_string(n) + " particles stayed in the funnel" +
+                                (stalled_ ? " (the flow stopped: the pile reached the outlet or the grains arched)"
+                                          : ""));
+    }
+    res_.steps = w.steps();
+    res_.simulated_time = w.time();
+    emit(Phase::Done);
+  }
+
+  void open_source() {
+    if (cylinder_) {
+      cylinder_->velocity = Vec3(0, 0, c_.lift_speed);
+    } else {
+      cap_->enabled = false;
+    }
+  }
+
+  void to_rest(Phase& ph, double t, double ke) {
+    ph = Phase::Rest;
+    ke_rest0_ = ke;
+    res_.metrics["discharge_end_time_s"] = t;
+  }
+
+  // funnel_lifted: keep the outlet lift_gap_diameters d50 above the resting pile tip; the funnel
+  // only rises, at most at lift_speed.
+  void steer_funnel() {
+    const double target = pile_tip() + c_.lift_gap_diameters * d50_;
+    const double tau = 0.05;  // s, response time of the lift
+    const double vz = std::clamp((target - outlet_z_) / tau, 0.0, c_.lift_speed);
+    set_funnel_velocity(vz);
+    outlet_z_ = static_cast<ConeWall*>(funnel_.front())->axis_point().z();
+  }
+
+  // ---------------------------------------------------------------- measurement
+  void measure() {
+    const Particles& p = world_->particles();
+    std::vector<Eigen::Vector3d> x;
+    std::vector<double> r;
+    double mass = 0;
+    std::vector<double> radial;
+    if (!cylinder_) outlet_z_ = static_cast<ConeWall*>(funnel_.front())->axis_point().z();
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const Vec3& c = p.x[i];
+      if (c.z() <= 0 || c.z() >= outlet_z_) continue;  // below the plate, or still in the funnel
+      if (c.head<2>().norm() > plate_r_ + dmax_) continue;
+      x.push_back(c);
+      r.push_back(p.radius[i]);
+      radial.push_back(c.head<2>().norm());
+      if (!clumps_) mass += p.mass[i];
+    }
+    res_.particles = x.size();
+    res_.metrics["particles_in_pile"] = double(x.size());
+    if (!clumps_) res_.metrics["pile_mass_kg"] = mass;
+    if (!radial.empty()) {
+      std::sort(radial.begin(), radial.end());
+      res_.metrics["pile_radius_m"] = radial[std::size_t(0.97 * double(radial.size() - 1))];
+    }
+    AorMeasureOptions o = c_.measure;
+    o.axis_x_m = 0;
+    o.axis_y_m = 0;
+    o.plate_z_m = 0;
+    o.d50_m = d50_;
+    if (x.empty()) throw std::runtime_error("measurement: no particles on the plate");
+    try {
+      res_.measurement = measure_angle_of_repose(x, r, o);
+    } catch (const std::exception& e) {
+      throw std::runtime_error(std::string("measurement: ") + e.what());
+    }
+    measured_ = true;
+    const AorMeasurement& m = res_.measurement;
+    for (const auto& wtxt : m.warnings) res_.warnings.push_back("measurement: " + wtxt);
+    res_.angle_deg = m.mean_deg;
+    res_.angle_std_deg = m.std_deg;
+    res_.metrics["angle_of_repose_deg"] = m.mean_deg;
+    res_.metrics["angle_of_repose_std_deg"] = m.std_deg;
+    res_.metrics["profile_angle_deg"] = m.profile_angle_deg;
+    res_.metrics["pile_height_m"] = m.pile_height_m;
+    res_.metrics["crop_top_m"] = m.crop_top_m;
+    res_.metrics["crop_bottom_m"] = m.crop_bottom_m;
+    res_.metrics["crop_reduced"] = m.crop_reduced ? 1 : 0;
+    res_.metrics["sides_fitted"] = m.n_sides_fitted;
+    res_.ok = true;
+  }
+
+  void plot(const std::string& csv, const std::string& png) {
+    const std::string py = "/usr/bin/python3";
+#ifdef REGOLITH_SOURCE_DIR
+    const std::string script = std::string(REGOLITH_SOURCE_DIR) + "/scripts/plot_aor_section.py";
+#else
+    const std::string script = "scripts/plot_aor_section.py";
+#endif
+    if (!is_executable_file(py) || !fs::exists(script)) {
+      res_.warnings.push_back("section.png not written: " + py + " or " + script + " is missing");
+      return;
+    }
+    ProcessJob job;
+    job.argv = {py, script, csv, png};
+    job.env = {"MPLBACKEND=Agg"};
+    const ProcessOutcome o = run_process(job, 120);
+    if (!o.success())
+      res_.warnings.push_back("section.png not written (" + o.describe() + "): " + last_lines(o.stderr_tail, 300));
+  }
+
+  const AorConfig& c_;
+  const AorProgressFn& progress_;
+  AorResult& res_;
+  std::unique_ptr<World> world_;
+  std::unique_ptr<VtkSeries> vtk_;
+  double vtk_last_time_ = -1;
+  int mp_ = 0, mw_ = 0;
+  double d50_ = 0, dmax_ = 0, plate_r_ = 0, outlet_z_ = 0;
+  bool clumps_ = false, measured_ = false, stalled_ = false;
+  ClumpTemplate tmpl_;
+  std::size_t units_ = 0, lost_ = 0, source0_ = 0, source_last_ = 0;
+  double ke_rest0_ = 0, fraction_ = 0;
+  CylinderWall* cylinder_ = nullptr;
+  PlaneWall* cap_ = nullptr;
+  std::vector<Wall*> funnel_;  // cone first
+};
+
+}  // namespace
+
+AorResult run_angle_of_repose(const AorConfig& config, const AorProgressFn& progress) {
+  const auto t0 = Clock::now();
+  AorResult res;
+  std::unique_ptr<Runner> runner;
+  try {
+    config.validate();
+    runner = std::make_unique<Runner>(config, progress, res);
+    runner->run();
+  } catch (const SimulationError& e) {
+    res.ok = false;
+    res.error = std::string("simulation unstable: ") + e.what();
+  } catch (const std::exception& e) {
+    res.ok = false;
+    res.error = e.what();
+  }
+  if (runner) runner->write_outputs();
+  res.wall_time = std::chrono::duration<double>(Clock::now() - t0).count();
+  res.metrics["wall_time_s"] = res.wall_time;
+  res.metrics["simulated_time_s"] = res.simulated_time;
+  res.metrics["steps"] = double(res.steps);
+  if (!config.output_dir.empty()) {
+    try {
+      write_aor_result_yaml(res, config.output_dir + "/result.yaml");
+    } catch (const std::exception& e) {
+      res.warnings.push_back(std::string("output: ") + e.what());
+    }
+  }
+  return res;
+}
+
+// ================================================================================== batches
+std::vector<AorResult> run_angle_of_repose_batch(const std::vector<AorConfig>& configs, int max_processes,
+                                                 const AorBatchProgressFn& progress) {
+  std::vector<AorResult> results(configs.size());
+  if (configs.empty()) return results;
+  std::vector<std::string> searched;
+  const std::string tool = find_aor_tool(&searched);
+  if (tool.empty()) {
+    std::string where;
+    for (const auto& s : searched) where += (where.empty() ? "" : ", ") + s;
+    for (auto& r : results)
+      r.error = "regolith_aor executable not found (looked at: " + where + "); set REGOLITH_BIN_DIR";
+    return results;
+  }
+  const char* tmpenv = std::getenv("TMPDIR");
+  std::string templ = std::string(tmpenv && *tmpenv ? tmpenv : "/tmp") + "/regolith_aor_batch_XXXXXX";
+  std::vector<char> buf(templ.begin(), templ.end());
+  buf.push_back('\0');
+  if (!::mkdtemp(buf.data())) {
+    for (auto& r : results) r.error = std::string("batch: cannot create a temporary folder: ") + std::strerror(errno);
+    return results;
+  }
+  const std::string tmp(buf.data());
+  std::vector<ProcessJob> jobs;
+  std::vector<std::size_t> job_run;  // job -> config index
+  for (std::size_t i = 0; i < configs.size(); ++i) {
+    try {
+      configs[i].validate();
+    } catch (const std::exception& e) {
+      results[i].error = e.what();
+      continue;
+    }
+    const std::string cfg = tmp + "/run_" + std::to_string(i) + ".yaml";
+    std::ofstream f(cfg);
+    f << configs[i].to_yaml();
+    f.close();
+    ProcessJob j;
+    j.argv = {tool, cfg, "--result-file", tmp + "/result_" + std::to_string(i) + ".yaml", "--progress-lines",
+              "--quiet"};
+    jobs.push_back(std::move(j));
+    job_run.push_back(i);
+  }
+  ProcessBatchOptions opt;
+  opt.max_processes = max_processes;
+  opt.tail_bytes = 8192;
+  auto on_line = [&](std::size_t job, const std::string& line) {
+    AorProgress p;
+    if (progress && parse_aor_progress_line(line, p)) progress(job_run[job], p);
+  };
+  std::vector<ProcessOutcome> outcomes;
+  try {
+    outcomes = run_process_batch(jobs, opt, on_line);
+  } catch (...) {
+    std::error_code ec;
+    fs::remove_all(tmp, ec);
+    throw;
+  }
+  for (std::size_t j = 0; j < jobs.size(); ++j) {
+    const std::size_t i = job_run[j];
+    const ProcessOutcome& o = outcomes[j];
+    const std::string rf = tmp + "/result_" + std::to_string(i) + ".yaml";
+    AorResult r;
+    bool have = false;
+    if (o.started && fs::exists(rf)) {
+      try {
+        r = read_aor_result_yaml(rf);
+        have = true;
+      } catch (const std::exception& e) {
+        r.error = e.what();
+      }
+    }
+    if (!have || !o.success()) {
+      r.ok = false;
+      std::string why = "run " + std::to_string(i) + ": regolith_aor " + o.describe();
+      if (!r.error.empty()) why += ": " + r.error;
+      const std::string tail = last_lines(o.stderr_tail);
+      if (!tail.empty()) why += "\nstderr: " + tail;
+      r.error = why;
+    }
+    results[i] = std::move(r);
+  }
+  if (!std::getenv("REGOLITH_KEEP_BATCH_FILES")) {
+    std::error_code ec;
+    fs::remove_all(tmp, ec);
+  }
+  return results;
+}
+
+}  // namespace regolith

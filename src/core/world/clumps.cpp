@@ -1,0 +1,546 @@
+#include "world/clumps.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <unordered_map>
+
+#include "world/world.hpp"
+
+namespace regolith {
+
+// ------------------------------------------------------------------------------- mass properties
+namespace {
+
+struct Moments {  // int 1, int x, int x x^T over a region, per unit density
+  double m0 = 0;
+  Vec3 m1 = Vec3::Zero();
+  Mat3 m2 = Mat3::Zero();
+  Moments& operator+=(const Moments& o) {
+    m0 += o.m0;
+    m1 += o.m1;
+    m2 += o.m2;
+    return *this;
+  }
+  Moments& operator-=(const Moments& o) {
+    m0 -= o.m0;
+    m1 -= o.m1;
+    m2 -= o.m2;
+    return *this;
+  }
+};
+
+Moments sphere_moments(const Vec3& c, double r) {
+  Moments m;
+  m.m0 = 4.0 / 3.0 * kPi * r * r * r;
+  m.m1 = m.m0 * c;
+  m.m2 = m.m0 * (0.2 * r * r * Mat3::Identity() + c * c.transpose());
+  return m;
+}
+
+// The cap {z >= d} of the sphere (c, R), z measured along the unit axis e from c.
+Moments cap_moments(const Vec3& c, double R, const Vec3& e, double d) {
+  auto F0 = [R](double z) { return R * R * z - z * z * z / 3; };
+  auto F1 = [R](double z) { return R * R * z * z / 2 - z * z * z * z / 4; };
+  auto F2 = [R](double z) { return R * R * z * z * z / 3 - std::pow(z, 5) / 5; };
+  auto G = [R](double z) { return std::pow(R, 4) * z - 2 * R * R * z * z * z / 3 + std::pow(z, 5) / 5; };
+  const double A0 = kPi * (F0(R) - F0(d)), A1 = kPi * (F1(R) - F1(d)), A2 = kPi * (F2(R) - F2(d));
+  const double B = 0.5 * kPi * (G(R) - G(d));  // int rho^2 dV
+  Moments m;
+  m.m0 = A0;
+  m.m1 = A0 * c + A1 * e;
+  m.m2 = A0 * c * c.transpose() + A1 * (c * e.transpose() + e * c.transpose()) + A2 * e * e.transpose() +
+         0.5 * B * (Mat3::Identity() - e * e.transpose());
+  return m;
+}
+
+// The lens where two spheres overlap: a cap of each, cut by their radical plane. Exact.
+Moments lens_moments(const Vec3& ci, double ri, const Vec3& cj, double rj) {
+  const double D = (cj - ci).norm();
+  if (D <= std::fabs(ri - rj)) return ri < rj ? sphere_moments(ci, ri) : sphere_moments(cj, rj);
+  const Vec3 u = (cj - ci) / D;
+  const double t = (D * D + ri * ri - rj * rj) / (2 * D);  // plane, from ci along u
+  Moments m = cap_moments(ci, ri, u, t);
+  m += cap_moments(cj, rj, -u, D - t);
+  return m;
+}
+
+struct Chord {
+  double lo, hi;
+  std::size_t s;
+};
+void add_interval(double lo, double hi, double sign, double& q0, double& q1, double& q2) {
+  q0 += sign * (hi - lo);
+  q1 += sign * 0.5 * (hi * hi - lo * lo);
+  q2 += sign * (hi * hi * hi - lo * lo * lo) / 3;
+}
+
+// The rest of inclusion-exclusion after the pairs: int (chi_union - sum chi_i + sum_{i<j}
+// chi_i chi_j) (1, x, x x^T). It vanishes wherever fewer than three spheres overlap, so it is
+// integrated on lines along z through an N x N grid over the xy-extent of the triple overlaps,
+// each line exactly (chords merged).
+Moments triple_remainder(const std::vector<Vec3>& c, const std::vector<double>& r,
+                         const std::vector<std::size_t>& s, const std::vector<char>& pair,
+                         double x0, double x1, double y0, double y1, int resolution) {
+  const std::size_t n = c.size();
+  const double h = std::max(x1 - x0, y1 - y0) / resolution;
+  const int nx = std::max(1, int(std::ceil((x1 - x0) / h - 1e-9))), ny = std::max(1, int(std::ceil((y1 - y0) / h - 1e-9)));
+  const double hx = (x1 - x0) / nx, hy = (y1 - y0) / ny;
+  std::vector<Chord> ch;
+  double S0 = 0, Sx = 0, Sy = 0, Sz = 0, Sxx = 0, Syy = 0, Sxy = 0, Sxz = 0, Syz = 0, Szz = 0;
+  for (int j = 0; j < ny; ++j) {
+    const double y = y0 + (j + 0.5) * hy;
+    for (int i = 0; i < nx; ++i) {
+      const double x = x0 + (i + 0.5) * hx;
+      ch.clear();
+      for (std::size_t k : s) {
+        const double dx = x - c[k].x(), dy = y - c[k].y(), q = r[k] * r[k] - dx * dx - dy * dy;
+        if (q <= 0) continue;
+        const double hz = std::sqrt(q);
+        ch.push_back({c[k].z() - hz, c[k].z() + hz, k});
+      }
+      if (ch.size() < 3) continue;
+      double q0 = 0, q1 = 0, q2 = 0;
+      for (std::size_t a = 0; a < ch.size(); ++a) {
+        add_interval(ch[a].lo, ch[a].hi, -1, q0, q1, q2);
+        for (std::size_t b = a + 1; b < ch.size(); ++b) {
+          if (!pair[ch[a].s * n + ch[b].s]) continue;
+          const double lo = std::max(ch[a].lo, ch[b].lo), hi = std::min(ch[a].hi, ch[b].hi);
+          if (hi > lo) add_interval(lo, hi, +1, q0, q1, q2);
+        }
+      }
+      std::sort(ch.begin(), ch.end(), [](const Chord& p, const Chord& q) { return p.lo < q.lo; });
+      double lo = ch[0].lo, hi = ch[0].hi;
+      for (std::size_t k = 1; k < ch.size(); ++k) {
+        if (ch[k].lo > hi) {
+          add_interval(lo, hi, +1, q0, q1, q2);
+          lo = ch[k].lo;
+          hi = ch[k].hi;
+        } else {
+          hi = std::max(hi, ch[k].hi);
+        }
+      }
+      add_interval(lo, hi, +1, q0, q1, q2);
+      if (q0 == 0 && q1 == 0 && q2 == 0) continue;
+      S0 += q0;
+      Sx += x * q0;
+      Sy += y * q0;
+      Sz += q1;
+      Sxx += x * x * q0;
+      Syy += y * y * q0;
+      Sxy += x * y * q0;
+      Sxz += x * q1;
+      Syz += y * q1;
+      Szz += q2;
+    }
+  }
+  const double w = hx * hy;
+  Moments m;
+  m.m0 = w * S0;
+  m.m1 = w * Vec3(Sx, Sy, Sz);
+  m.m2 << Sxx, Sxy, Sxz, Sxy, Syy, Syz, Sxz, Syz, Szz;
+  m.m2 *= w;
+  return m;
+}
+
+UnionMassProperties finish(const Moments& m, const Vec3& shift) {
+  UnionMassProperties u;
+  u.volume = m.m0;
+  const Vec3 g = m.m1 / m.m0;
+  const Mat3 S = m.m2 - m.m0 * g * g.transpose();
+  u.inertia = S.trace() * Mat3::Identity() - S;
+  u.centroid = g + shift;
+  return u;
+}
+
+}  // namespace
+
+UnionMassProperties union_mass_properties(const std::vector<Vec3>& c_in, const std::vector<double>& r,
+                                          int resolution) {
+  if (c_in.empty() || c_in.size() != r.size())
+    throw std::invalid_argument("clump.spheres: need one radius per centre and at least one sphere");
+  for (std::size_t i = 0; i < r.size(); ++i)
+    if (!(r[i] > 0 && std::isfinite(r[i])) || !c_in[i].allFinite())
+      throw std::invalid_argument("clump.spheres: centres must be finite and radii positive");
+  if (resolution < 8) throw std::invalid_argument("clump.resolution: must be >= 8");
+  // Work about the centre of the bounding box, so the moments do not lose digits to the offset.
+  Vec3 lo = c_in[0], hi = c_in[0];
+  for (const auto& p : c_in) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  const Vec3 shift = 0.5 * (lo + hi);
+  const std::size_t n = c_in.size();
+  std::vector<Vec3> c(n);
+  for (std::size_t i = 0; i < n; ++i) c[i] = c_in[i] - shift;
+  // Inclusion-exclusion, exact to the pairs: spheres minus the lenses of overlapping pairs.
+  Moments m;
+  std::vector<char> pair(n * n, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    m += sphere_moments(c[i], r[i]);
+    for (std::size_t j = i + 1; j < n; ++j)
+      if ((c[i] - c[j]).norm() < r[i] + r[j]) {
+        pair[i * n + j] = pair[j * n + i] = 1;
+        m -= lens_moments(c[i], r[i], c[j], r[j]);
+      }
+  }
+  // Triples of mutually overlapping spheres: the only place the rest is non-zero.
+  std::vector<char> in_triple(n, 0);
+  double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j) {
+      if (!pair[i * n + j]) continue;
+      for (std::size_t k = j + 1; k < n; ++k) {
+        if (!pair[i * n + k] || !pair[j * n + k]) continue;
+        in_triple[i] = in_triple[j] = in_triple[k] = 1;
+        // The triple region lies in the overlap of the three xy-extents.
+        double a0 = -1e300, a1 = 1e300, b0 = -1e300, b1 = 1e300;
+        for (std::size_t q : {i, j, k}) {
+          a0 = std::max(a0, c[q].x() - r[q]);
+          a1 = std::min(a1, c[q].x() + r[q]);
+          b0 = std::max(b0, c[q].y() - r[q]);
+          b1 = std::min(b1, c[q].y() + r[q]);
+        }
+        x0 = std::min(x0, a0);
+        x1 = std::max(x1, a1);
+        y0 = std::min(y0, b0);
+        y1 = std::max(y1, b1);
+      }
+    }
+  std::vector<std::size_t> s;
+  for (std::size_t i = 0; i < n; ++i)
+    if (in_triple[i]) s.push_back(i);
+  if (s.empty() || !(x1 > x0 && y1 > y0)) return finish(m, shift);  // exact
+  auto with = [&](int res) {
+    Moments t = m;
+    t += triple_remainder(c, r, s, pair, x0, x1, y0, y1, res);
+    return finish(t, shift);
+  };
+  UnionMassProperties u = with(resolution), coarse = with(std::max(4, resolution / 2));
+  u.exact = false;
+  // The line rule converges at about first order in the cell size near the rims, so the change
+  // on halving the grid bounds the remaining error.
+  u.error_estimate = std::max(std::fabs(coarse.volume / u.volume - 1),
+                              (coarse.inertia - u.inertia).norm() / u.inertia.norm());
+  return u;
+}
+
+// ------------------------------------------------------------------------------- templates
+ClumpTemplate ClumpTemplate::from_spheres(const std::string& name, const std::vector<Vec3>& centres,
+                                          const std::vector<double>& radii, int resolution) {
+  const UnionMassProperties u = union_mass_properties(centres, radii, resolution);
+  Eigen::SelfAdjointEigenSolver<Mat3> es(u.inertia);
+  Mat3 V = es.eigenvectors();
+  // A canonical basis: the largest component of each axis positive, right-handed.
+  for (int k = 0; k < 3; ++k) {
+    Eigen::Index m;
+    V.col(k).cwiseAbs().maxCoeff(&m);
+    if (V(m, k) < 0) V.col(k) = -V.col(k);
+  }
+  if (V.determinant() < 0) V.col(2) = -V.col(2);
+  ClumpTemplate t;
+  t.name = name;
+  t.volume = u.volume;
+  t.moments = es.eigenvalues();
+  t.file_centroid = u.centroid;
+  t.file_rotation = Quat(V).normalized();
+  t.exact = u.exact;
+  t.error_estimate = u.error_estimate;
+  for (std::size_t i = 0; i < centres.size(); ++i) {
+    t.offsets.push_back(V.transpose() * (centres[i] - u.centroid));
+    t.radii.push_back(radii[i]);
+    t.bounding_radius = std::max(t.bounding_radius, t.offsets.back().norm() + radii[i]);
+  }
+  return t;
+}
+
+ClumpTemplate ClumpTemplate::from_yaml(const YAML::Node& n, const std::string& where) {
+  if (!n || !n.IsMap()) throw std::invalid_argument(where + ": must be a map with 'spheres'");
+  double unit = 1.0;
+  if (n["units"]) {
+    const std::string u = n["units"].as<std::string>();
+    if (u == "m") unit = 1.0;
+    else if (u == "mm") unit = 1e-3;
+    else if (u == "um") unit = 1e-6;
+    else throw std::invalid_argument(where + ".units: '" + u + "' is not one of m, mm, um");
+  }
+  const YAML::Node s = n["spheres"];
+  if (!s || !s.IsSequence() || s.size() == 0)
+    throw std::invalid_argument(where + ".spheres: must be a non-empty list of [x, y, z, radius]");
+  std::vector<Vec3> c;
+  std::vector<double> r;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const std::string at = where + ".spheres[" + std::to_string(i) + "]";
+    if (!s[i].IsSequence() || s[i].size() != 4) throw std::invalid_argument(at + ": must be [x, y, z, radius]");
+    try {
+      c.emplace_back(s[i][0].as<double>() * unit, s[i][1].as<double>() * unit, s[i][2].as<double>() * unit);
+      r.push_back(s[i][3].as<double>() * unit);
+    } catch (const YAML::Exception&) {
+      throw std::invalid_argument(at + ": must hold four numbers");
+    }
+    if (!(r.back() > 0 && std::isfinite(r.back())) || !c.back().allFinite())
+      throw std::invalid_argument(at + ": needs a finite centre and a positive radius");
+  }
+  int res = 256;
+  if (n["resolution"]) res = n["resolution"].as<int>();
+  if (res < 8) throw std::invalid_argument(where + ".resolution: must be >= 8");
+  return from_spheres(n["name"] ? n["name"].as<std::string>() : "clump", c, r, res);
+}
+
+ClumpTemplate ClumpTemplate::load(const std::string& path) {
+  YAML::Node n;
+  try {
+    n = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw std::invalid_argument("clump file " + path + ": " + e.what());
+  }
+  return from_yaml(n, path);
+}
+
+std::string ClumpTemplate::to_yaml() const {
+  std::ostringstream o;
+  char buf[256];
+  o << "# Multi-sphere clump template (regolith). Spheres [x, y, z, radius] in metres, in the body\n"
+    << "# frame (origin at the centre of mass, axes along the principal axes of inertia).\n"
+    << "# Derived on load, listed for reference:\n";
+  std::snprintf(buf, sizeof buf, "#   volume %.9g m^3 (union), equivalent diameter %.9g m\n", volume,
+                equivalent_diameter());
+  o << buf;
+  std::snprintf(buf, sizeof buf, "#   principal moments per unit density %.9g %.9g %.9g m^5 (%s)\n", moments.x(),
+                moments.y(), moments.z(), exact ? "exact" : "integrated");
+  o << buf << "name: " << name << "\nunits: m\nspheres:\n";
+  for (std::size_t i = 0; i < offsets.size(); ++i) {
+    std::snprintf(buf, sizeof buf, "  - [%.17g, %.17g, %.17g, %.17g]\n", offsets[i].x(), offsets[i].y(),
+                  offsets[i].z(), radii[i]);
+    o << buf;
+  }
+  return o.str();
+}
+
+void ClumpTemplate::save(const std::string& path) const {
+  std::ofstream f(path);
+  if (!f) throw std::runtime_error("clump: cannot write " + path);
+  f << to_yaml();
+}
+
+ClumpTemplate ClumpTemplate::scaled(double s) const {
+  if (!(s > 0 && std::isfinite(s))) throw std::invalid_argument("clump.scale: must be a positive number");
+  ClumpTemplate t = *this;
+  for (auto& x : t.offsets) x *= s;
+  for (auto& r : t.radii) r *= s;
+  t.volume *= s * s * s;
+  t.moments *= std::pow(s, 5);
+  t.file_centroid *= s;
+  t.bounding_radius *= s;
+  return t;
+}
+
+double ClumpTemplate::equivalent_diameter() const { return std::cbrt(6 * volume / kPi); }
+
+// ------------------------------------------------------------------------------- rotation
+void free_rotation(Quat& q, Vec3& pi, const Vec3& I, double dt) {
+  // H = |pi|^2 / (2 I1) + sum_{k=0,2} pi_k^2 (1/I_k - 1/I1) / 2. The first term is a Casimir: its
+  // flow (a rotation about L at |L| / I1) commutes with the others and is applied whole; the two
+  // remaining axis terms are split symmetrically. A symmetric top has one of them exactly zero,
+  // so its free motion is integrated exactly; so is a spherical one.
+  const double Is = I[1];
+  auto axis = [&](int k, double tau) {
+    // Exact rotation about body axis k: the body turns by th, body-frame vectors (pi) by -th.
+    const double th = pi[k] * (1 / I[k] - 1 / Is) * tau;
+    if (th == 0) return;
+    const int a = (k + 1) % 3, b = (k + 2) % 3;
+    Quat r(std::cos(0.5 * th), 0, 0, 0);
+    r.vec()[k] = std::sin(0.5 * th);
+    q = q * r;
+    const double c = std::cos(th), s = std::sin(th), pa = pi[a], pb = pi[b];
+    pi[a] = c * pa + s * pb;
+    pi[b] = -s * pa + c * pb;
+  };
+  axis(2, 0.5 * dt);
+  axis(0, dt);
+  axis(2, 0.5 * dt);
+  const double p = pi.norm();
+  if (p > 0) q = q * Quat(Eigen::AngleAxisd(p / Is * dt, pi / p));  // leaves pi unchanged
+  q.normalize();
+}
+
+// ------------------------------------------------------------------------------- clump set
+ClumpSet& ClumpSet::of(World& w) {
+  if (auto* c = dynamic_cast<ClumpSet*>(w.body_dynamics())) return *c;
+  if (w.body_dynamics()) throw std::logic_error("clumps: the world already has other body dynamics");
+  auto c = std::make_unique<ClumpSet>();
+  ClumpSet& ref = *c;
+  w.set_body_dynamics(std::move(c));
+  return ref;
+}
+
+int ClumpSet::add_template(const ClumpTemplate& t) {
+  if (t.offsets.empty() || t.offsets.size() != t.radii.size() || !(t.volume > 0) || !(t.moments.minCoeff() > 0))
+    throw std::invalid_argument("clump." + t.name + ": template without spheres or mass properties");
+  templates_.push_back(t);
+  return int(templates_.size()) - 1;
+}
+
+int ClumpSet::add(World& w, int ti, int material, const Vec3& x, const Quat& q_in, const Vec3& v,
+                  const Vec3& omega) {
+  if (ti < 0 || ti >= templates()) throw std::invalid_argument("clump.template: no template " + std::to_string(ti));
+  if (material < 0 || material >= w.materials().size())
+    throw std::invalid_argument("clump.material: no material with index " + std::to_string(material));
+  if (!x.allFinite() || !v.allFinite() || !omega.allFinite() || !q_in.coeffs().allFinite() ||
+      !(q_in.norm() > 0))
+    throw std::invalid_argument("clump: position, orientation and velocities must be finite");
+  const ClumpTemplate& T = templates_[std::size_t(ti)];
+  const double rho = w.materials().material(material).density;
+  const Quat q = q_in.normalized();
+  const Mat3 R = q.toRotationMatrix();
+  Body b{ti, rho * T.volume, rho * T.moments, offset_.size(), T.offsets.size()};
+  State s{x, v, q, R * b.I.asDiagonal() * R.transpose() * omega, Vec3::Zero(), Vec3::Zero()};
+  const int bi = int(body_.size());
+  const double rep = b.I.mean();  // representative member inertia (see the header)
+  Particles& p = w.particles();
+  for (std::size_t k = 0; k < T.offsets.size(); ++k) {
+    const Vec3 r = R * T.offsets[k];
+    const std::size_t i = std::size_t(w.add_sphere(x + r, T.radii[k], material, v + omega.cross(r)));
+    p.body[i] = bi;
+    p.mass[i] = b.mass;
+    p.inertia[i] = rep;
+    p.w[i] = omega;
+    offset_.push_back(T.offsets[k]);
+    index_.push_back(i);
+    id_.push_back(p.id[i]);
+  }
+  body_.push_back(b);
+  state_.push_back(s);
+  fresh_.push_back(1);
+  gravity_ = w.settings().gravity;
+  return bi;
+}
+
+void ClumpSet::remap(const Particles& p) {
+  bool ok = true;
+  for (std::size_t k = 0; k < index_.size() && ok; ++k) ok = index_[k] < p.size() && p.id[index_[k]] == id_[k];
+  if (ok) return;
+  // The World removed or reordered particles: find the members again by their ids.
+  std::unordered_map<std::uint64_t, std::size_t> where;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.body[i] >= 0) where[p.id[i]] = i;
+  for (std::size_t k = 0; k < index_.size(); ++k) {
+    auto it = where.find(id_[k]);
+    if (it == where.end()) throw std::logic_error("clumps: a member sphere was removed from the world");
+    index_[k] = it->second;
+  }
+}
+
+void ClumpSet::gather_body(const Particles& p, std::size_t bi, const Vec3& g) {
+  const Body& b = body_[bi];
+  State& s = state_[bi];
+  Vec3 F = b.mass * g, T = Vec3::Zero();
+  for (std::size_t k = b.first; k < b.first + b.count; ++k) {
+    const std::size_t i = index_[k];
+    F += p.f[i];
+    T += (p.x[i] - s.x).cross(p.f[i]) + p.t[i];
+  }
+  s.force = F;
+  s.torque = T;
+}
+
+void ClumpSet::place(Particles& p, std::size_t bi, bool positions) const {
+  const Body& b = body_[bi];
+  const State& s = state_[bi];
+  const Mat3 R = s.q.toRotationMatrix();
+  const Vec3 w = R * (R.transpose() * s.L).cwiseQuotient(b.I);
+  for (std::size_t k = b.first; k < b.first + b.count; ++k) {
+    const std::size_t i = index_[k];
+    const Vec3 r = R * offset_[k];
+    if (positions) p.x[i] = s.x + r;
+    p.v[i] = s.v + w.cross(r);
+    p.w[i] = w;
+  }
+}
+
+void ClumpSet::first_half(Particles& p, double dt) {
+  remap(p);
+  const double h = 0.5 * dt;
+  const long n = long(body_.size());
+#pragma omp parallel for num_threads(threads_) schedule(static) if (threads_ > 1)
+  for (long li = 0; li < n; ++li) {
+    const std::size_t bi = std::size_t(li);
+    if (fresh_[bi]) {
+      // Added before initialise (or since the last step): its loads were never gathered.
+      gather_body(p, bi, gravity_);
+      fresh_[bi] = 0;
+    }
+    State& s = state_[bi];
+    const Body& b = body_[bi];
+    s.v += (h / b.mass) * s.force;
+    s.L += h * s.torque;
+    s.x += dt * s.v;
+    Vec3 pi = s.q.conjugate() * s.L;
+    free_rotation(s.q, pi, b.I, dt);  // L in space is unchanged by a free rotation
+    place(p, bi, true);
+  }
+}
+
+void ClumpSet::second_half(Particles& p, double dt, const Vec3& g) {
+  gravity_ = g;
+  const double h = 0.5 * dt;
+  const long n = long(body_.size());
+#pragma omp parallel for num_threads(threads_) schedule(static) if (threads_ > 1)
+  for (long li = 0; li < n; ++li) {
+    const std::size_t bi = std::size_t(li);
+    gather_body(p, bi, g);
+    fresh_[bi] = 0;
+    State& s = state_[bi];
+    s.v += (h / body_[bi].mass) * s.force;
+    s.L += h * s.torque;
+    place(p, bi, false);
+  }
+}
+
+double ClumpSet::kinetic_energy() const {
+  double e = 0;
+  for (std::size_t bi = 0; bi < body_.size(); ++bi) {
+    const State& s = state_[bi];
+    const Vec3 pi = s.q.conjugate() * s.L;
+    e += 0.5 * body_[bi].mass * s.v.squaredNorm() + 0.5 * pi.cwiseProduct(pi).cwiseQuotient(body_[bi].I).sum();
+  }
+  return e;
+}
+
+Vec3 ClumpSet::angular_velocity(std::size_t bi) const {
+  const State& s = state_.at(bi);
+  const Mat3 R = s.q.toRotationMatrix();
+  return R * (R.transpose() * s.L).cwiseQuotient(body_[bi].I);
+}
+
+Mat3 ClumpSet::inertia_space(std::size_t bi) const {
+  const Mat3 R = rotation(bi);
+  return R * body_[bi].I.asDiagonal() * R.transpose();
+}
+
+std::vector<std::size_t> ClumpSet::members(std::size_t bi) const {
+  const Body& b = body_.at(bi);
+  return std::vector<std::size_t>(index_.begin() + long(b.first), index_.begin() + long(b.first + b.count));
+}
+
+void ClumpSet::place_members(Particles& p) {
+  remap(p);
+  for (std::size_t bi = 0; bi < body_.size(); ++bi) place(p, bi, true);
+}
+
+void ClumpSet::restore(const std::vector<State>& s, Particles& p) {
+  if (s.size() != state_.size())
+    throw std::invalid_argument("clumps.restore: " + std::to_string(s.size()) + " states for " +
+                                std::to_string(state_.size()) + " bodies");
+  state_ = s;
+  std::fill(fresh_.begin(), fresh_.end(), 0);  // the saved loads are the ones to kick with
+  place_members(p);
+}
+
+}  // namespace regolith

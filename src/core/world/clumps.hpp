@@ -1,0 +1,158 @@
+#pragma once
+// Multi-sphere clumps: rigid bodies made of member spheres, integrated here for the World through
+// the BodyDynamics hook.
+//
+// Mass properties are those of the union of the spheres (overlaps counted once), by
+// inclusion-exclusion: spheres minus the lenses of overlapping pairs, both exact (spherical caps),
+// plus the remainder where three or more spheres overlap, integrated on lines parallel to z
+// through an N x N grid over the triple-overlap region, each line exactly (chords merged).
+// Without mutually overlapping triples the result is exact; otherwise error_estimate = the change
+// on halving N (N = 256: ~1e-5 or better, checked against a fine voxel count in test_clumps).
+//
+// Integration (per body): velocity Verlet for the centre of mass; for rotation the state is the
+// orientation q (body -> space) and the angular momentum L in the space frame. A step is kick
+// (L += dt/2 T) - free rotation - kick. The free rotation is a NO_SQUISH-like symplectic
+// splitting (Miller et al., J. Chem. Phys. 116, 8649, 2002) of the rotor Hamiltonian written as
+// |L|^2 / 2 I1 (a Casimir, rotated exactly: about L at |L| / I1) plus the axis terms
+// pi_k^2 (1/I_k - 1/I1) / 2 for k = 0, 2, applied as exact rotations about body axes in the
+// symmetric order R2(dt/2) R0(dt) R2(dt/2). Every piece is an exact flow of part of H, so the
+// scheme is symplectic and time reversible, keeps L in space to round-off, bounds the energy
+// error at O((w dt)^2) without drift, and is exact for spherical and symmetric tops.
+//
+// Members carry the clump's mass (and the mean principal moment as a representative inertia), so
+// contact damping sees the body's mass. The neighbour list skips pairs of one body.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "world/body_dynamics.hpp"
+
+namespace YAML {
+class Node;
+}
+
+namespace regolith {
+
+class World;
+
+// Volume, centroid and inertia about the centroid of a union of spheres, per unit density.
+struct UnionMassProperties {
+  double volume = 0;
+  Vec3 centroid = Vec3::Zero();
+  Mat3 inertia = Mat3::Zero();
+  bool exact = true;          // no three spheres overlap mutually
+  double error_estimate = 0;  // relative (volume and inertia), 0 when exact
+};
+UnionMassProperties union_mass_properties(const std::vector<Vec3>& centres, const std::vector<double>& radii,
+                                          int resolution = 256);
+
+// A clump shape. Spheres are stored in the body frame: origin at the centre of mass, axes along
+// the principal axes (moments ascending), so the body inertia is diagonal.
+//
+// YAML (config/clumps/*.yaml):
+//   name: fjs1_elongated
+//   units: m | mm | um            (default m)
+//   spheres:                      (in any frame; the body frame is derived)
+//     - [x, y, z, radius]
+struct ClumpTemplate {
+  std::string name;
+  std::vector<Vec3> offsets;   // body frame
+  std::vector<double> radii;
+  double volume = 0;           // of the union, m^3
+  Vec3 moments = Vec3::Zero(); // principal moments per unit density (m^5), ascending
+  Vec3 file_centroid = Vec3::Zero();        // centre of mass in the frame the spheres were given in
+  Quat file_rotation = Quat::Identity();    // body -> that frame
+  bool exact = true;
+  double error_estimate = 0;
+  double bounding_radius = 0;  // of the member spheres about the centre of mass
+
+  static ClumpTemplate from_spheres(const std::string& name, const std::vector<Vec3>& centres,
+                                    const std::vector<double>& radii, int resolution = 256);
+  static ClumpTemplate from_yaml(const YAML::Node& n, const std::string& where = "clump");
+  static ClumpTemplate load(const std::string& path);
+  // YAML with the spheres in the body frame (and the derived properties as comments).
+  std::string to_yaml() const;
+  void save(const std::string& path) const;
+  ClumpTemplate scaled(double s) const;  // lengths x s (volume s^3, moments s^5)
+  double equivalent_diameter() const;    // of the sphere of equal volume
+  // Pose of the body frame for a pose of the template's own (file) frame.
+  Quat body_orientation(const Quat& file_orientation) const { return file_orientation * file_rotation; }
+  Vec3 body_position(const Vec3& file_origin, const Quat& file_orientation) const {
+    return file_origin + file_orientation * file_centroid;
+  }
+};
+
+class ClumpSet : public BodyDynamics {
+ public:
+  // Exact per-body state for checkpoints (force/torque: the loads of the last step, which the
+  // next first kick uses).
+  struct State {
+    Vec3 x, v;    // centre of mass
+    Quat q;       // body -> space
+    Vec3 L;       // angular momentum about the centre of mass, space frame
+    Vec3 force, torque;
+  };
+
+  // The World's ClumpSet, installed on first use (throws if other body dynamics are installed).
+  static ClumpSet& of(World& w);
+
+  int add_template(const ClumpTemplate& t);
+  int templates() const { return int(templates_.size()); }
+  const ClumpTemplate& clump_template(int i) const { return templates_.at(std::size_t(i)); }
+
+  // Adds a clump whose body frame sits at (x, q): its members become particles of `material`
+  // with body = the returned clump index. omega: angular velocity in the space frame.
+  int add(World& w, int template_index, int material, const Vec3& x, const Quat& q = Quat::Identity(),
+          const Vec3& v = Vec3::Zero(), const Vec3& omega = Vec3::Zero());
+
+  void first_half(Particles& p, double dt) override;
+  void second_half(Particles& p, double dt, const Vec3& gravity) override;
+  double kinetic_energy() const override;
+  std::size_t bodies() const override { return state_.size(); }
+
+  const State& state(std::size_t b) const { return state_.at(b); }
+  const std::vector<State>& states() const { return state_; }
+  // Restores states saved by states() on an identically built set and re-places the members.
+  void restore(const std::vector<State>& s, Particles& p);
+  double mass(std::size_t b) const { return body_.at(b).mass; }
+  Vec3 principal_moments(std::size_t b) const { return body_.at(b).I; }  // kg m^2
+  int template_of(std::size_t b) const { return body_.at(b).tmpl; }
+  Mat3 rotation(std::size_t b) const { return state_.at(b).q.toRotationMatrix(); }
+  Vec3 angular_velocity(std::size_t b) const;  // space frame
+  Mat3 inertia_space(std::size_t b) const;     // about the centre of mass, space frame
+  // Particle indices of a body's members (kept valid when World removes free spheres).
+  std::vector<std::size_t> members(std::size_t b) const;
+  // Sets x, v, w of every member from its body.
+  void place_members(Particles& p);
+  void set_threads(int t) { threads_ = t < 1 ? 1 : t; }
+  // The gravity of the first kick, before a second_half has passed one (taken from the World
+  // when a clump is added).
+  void set_gravity(const Vec3& g) { gravity_ = g; }
+
+ private:
+  struct Body {
+    int tmpl;
+    double mass;
+    Vec3 I;               // principal moments, kg m^2
+    std::size_t first, count;  // members: [first, first + count) of the member arrays
+  };
+  void gather_body(const Particles& p, std::size_t b, const Vec3& g);
+  void remap(const Particles& p);
+  void place(Particles& p, std::size_t b, bool positions) const;
+
+  std::vector<ClumpTemplate> templates_;
+  std::vector<Body> body_;
+  std::vector<State> state_;
+  std::vector<Vec3> offset_;             // member offsets, body frame
+  std::vector<std::size_t> index_;       // member particle indices
+  std::vector<std::uint64_t> id_;        // member particle ids (to follow renumbering)
+  Vec3 gravity_ = Vec3::Zero();
+  std::vector<char> fresh_;              // loads not gathered yet (added since the last step)
+  int threads_ = 1;
+};
+
+// Rotates (q, body angular momentum pi) freely for dt by the splitting above (exposed for tests).
+void free_rotation(Quat& q, Vec3& body_L, const Vec3& I, double dt);
+
+}  // namespace regolith

@@ -1,0 +1,40 @@
+#pragma once
+// Parameters of the calibration node (config/calibration.yaml documents every key with its
+// default). Everything here is read once at start-up from the node's private namespace.
+#include <ros/node_handle.h>
+
+#include <string>
+
+#include "calibration/aor_calibration.hpp"
+#include "protocols/angle_of_repose.hpp"
+
+namespace regolith::ros_interface {
+
+struct CalibrationNodeSettings {
+  // ---- node
+  std::string frame_id = "world";       // frame of particles, markers and result headers
+  bool publish_static_tf = true;        // frame_id -> aor_apparatus identity, so rviz knows frame_id
+  bool run_at_start = true;             // run startup_task once when the node starts
+  std::string startup_task = "run_aor";  // run_aor | calibrate | none
+  bool publish_particles = true;        // stream VTK frames as PointCloud2 / markers while running
+  double vtk_interval = 0.05;           // s of simulated time between frames (publish_particles)
+  double publish_period = 0.25;         // s of wall time between checks for a new frame
+  double progress_period = 0.2;         // s of wall time between progress messages of one run
+  std::string output_root;              // "" = $ROS_HOME/regolith (~/.ros/regolith)
+  int max_processes = 2;                // parallel children of a calibration batch
+  bool in_process = false;              // true: simulate in the node's process, one run at a time
+  double queue_timeout = 600;           // s a long request waits for a running one, then "busy"
+  // ---- simulations: the defaults of /run_aor and the base of every /calibrate run
+  calibration::AorCalibrationOptions calibration;  // .base is the AoR config
+  std::string aor_config_yaml;          // protocol file the base was read from ("" = built in)
+};
+
+// Reads ~frame_id, ~run_at_start, ..., ~aor/* and ~calibration/* (see config/calibration.yaml).
+// Throws std::invalid_argument naming the parameter (e.g. "~aor/parameters/frction: unknown
+// parameter") for a bad value; the node then refuses to start.
+CalibrationNodeSettings load_settings(const ros::NodeHandle& private_nh);
+
+// $ROS_HOME/regolith, else $HOME/.ros/regolith, else /tmp/regolith.
+std::string default_output_root();
+
+}  // namespace regolith::ros_interface
