@@ -10,7 +10,7 @@ set -eo pipefail
 N=${1:?usage: reference.sh N THREADS} T=${2:?usage: reference.sh N THREADS}
 source "$(dirname "$0")/common.sh"
 ensure_bench_binary
-# settle first (2 threads, as LIGGGHTS' prep uses 2 processes) so the timed run measures only itself
+# settle first (once per N, 1 thread; cached) so that the timed run measures only itself
 "$BENCH_BIN" --n "$N" --prepare --work "$BENCH_WORK" >"$BENCH_WORK/prep_regolith_N$N.log" 2>&1 ||
   { tail -5 "$BENCH_WORK/prep_regolith_N$N.log" >&2; exit 1; }
 exec "$BENCH_BIN" --n "$N" --threads "$T" --work "$BENCH_WORK"

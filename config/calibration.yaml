@@ -40,9 +40,12 @@ aor:
     cylinder_height: 0.03
     lift_speed: 0.1        # m/s
     plate_diameter: 0.06
-  measure:
-    crop_top_d50: 3        # the small pile cannot afford seed 001's 10 d50 crops
-    crop_bottom_d50: 2
+  measure:                 # AorMeasureOptions (protocols/aor_measure.hpp)
+    crop_top_d50: 2        # the small pile cannot afford seed 001's 10 d50 crops
+    crop_bottom_d50: 1
+    bin_width_d50: 0.5     # radial bins of the surface profile (protocol default 1)
+    # min_points_per_side: 5
+    # section_half_thickness_d50: 1.5
     # num_sections: 36
   # contact:               # sub-model per slot (src/core/contact/registry.cpp); the protocol default
   #   normal: hertz        # is seed 001's hertz / seed001 damping / linear_coulomb / linear_spring_limit

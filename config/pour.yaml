@@ -16,9 +16,9 @@ materials:               # list of material files or mappings; default one defau
   - materials/jsc1a_seed001.yaml   # density 2900 kg/m^3, E 45 MPa, nu 0.5, its particle-particle interaction
   - materials/steel.yaml           # plate and cylinder
 
-interactions:
+interactions:            # surface-pair properties (see config/world.yaml)
   pairs:                 # unset keys: interactions.default (here all defaults, see world.yaml)
-    - materials: [jsc1a, steel]    # seed 001 Table 2, particle-boundary
+    - materials: [jsc1a, steel]    # seed 001 Table 2, particle-boundary (required: two names)
       restitution: 0.3             # -, in (0, 1]; default 0.5
       friction: 0.7                # -, >= 0; default 0.5
       rolling_friction: 0.0        # -, >= 0; default 0
@@ -30,7 +30,7 @@ interactions:
 # delta_adh = 0.1 mm and f_adh = 0.2 the distance-fraction law pulls a 1.5 mm grain with about
 # 0.3 N, ten thousand times its weight, and the pour never comes to rest. Switch it on with
 # adhesion: distance_fraction once that calibration is settled.
-contact:
+contact:                 # one sub-model per slot
   normal: hertz                  # hysteretic_linear | linear_dashpot | hertz; default hertz
   damping: restitution           # none | restitution | seed001; default restitution
   tangential: linear_coulomb     # none | mindlin_deresiewicz | linear_coulomb | mindlin_history; default mindlin_history
@@ -38,16 +38,16 @@ contact:
   adhesion: none                 # none | jkr | distance_fraction; default none
   bond: none                     # none; default none
 
-walls:
-  - type: plane          # the plate
-    name: plate
+walls:                   # list of boundaries
+  - type: plane          # the plate (required: plane | cylinder | cone | mesh)
+    name: plate          # default <type><index>
     material: steel      # default the first material
     point: [0, 0, 0]     # m; default [0, 0, 0]
     normal: [0, 0, 1]    # -, towards the particles; default [0, 0, 1]
     extent: 0.03         # m, disc radius (0 = unbounded); default 0
   - type: cylinder       # the column the particles are poured into, standing on the plate
-    name: cylinder
-    material: steel
+    name: cylinder       # default <type><index>
+    material: steel      # default the first material
     axis_point: [0, 0, 0]  # m; default [0, 0, 0]
     axis: [0, 0, 1]      # -; default [0, 0, 1]
     radius: 0.0125       # m, > 0 (required)
@@ -55,23 +55,23 @@ walls:
     z0: 0.0              # m from axis_point along the axis; default unbounded
     z1: 0.06             # m; default unbounded
 
-particles:
+particles:               # list of insertion blocks
   - material: jsc1a      # default the first material
     count: 3000          # spheres (--particles overrides); or volume_fraction
-    region:              # above the plate, inside the cylinder with 0.5 mm clearance
-      shape: cylinder    # box | cylinder | frustum | funnel
-      base: [0, 0, 0.003]  # m, centre of the bottom face
-      radius: 0.012      # m
-      height: 0.040      # m (3000 spheres fill it to a solid fraction of about 0.29)
-    size:
-      type: monodisperse # see config/world.yaml for the other distributions
+    region:              # above the plate, inside the cylinder with 0.5 mm clearance (required)
+      shape: cylinder    # box | cylinder | frustum | funnel (required)
+      base: [0, 0, 0.003]  # m, centre of the bottom face (required)
+      radius: 0.012      # m, > 0 (required)
+      height: 0.040      # m, > 0 (required); 3000 spheres fill it to a solid fraction of about 0.29
+    size:                # (required)
+      type: monodisperse # see config/world.yaml for the other distributions (required)
       units: mm          # m | mm | um; default m
-      diameter: 1.5
+      diameter: 1.5      # mm here, > 0 (required)
     velocity: [0, 0, 0]  # m/s; default [0, 0, 0]
     method: auto         # auto | random | lattice; default auto
     gap: 0.0             # m; default 0
 
-output:
+output:                  # VTK frames for ParaView
   folder: out/pour       # --out overrides; default out
   every_steps: 0         # frames every N steps, or
   every_time: 0.01       # s of simulated time; default 0 (no frames)
@@ -79,7 +79,7 @@ output:
   walls: true            # write walls_*.vtp too; default true
   wall_resolution: 0.001 # m, tessellation of the cylinder; 0 = twice the largest radius; default 0
 
-run:
-  time: 0.25             # s of simulated time (--time / --steps override); default 0 = the program's (0.25 s)
+run:                     # run length
+  time: 0.15             # s of simulated time (--time / --steps override; the bed is at rest by about 0.12 s); default 0 = the program's (0.15 s)
   steps: 0               # or a step count; default 0
   progress_interval: 1.0 # s of wall-clock time between progress lines; default 1

@@ -21,7 +21,7 @@ materials:               # list of mappings or material files; default: one mate
     poisson_ratio: 0.3   # -, in (-1, 0.5]; default 0.3
     # interaction: {}    # optional: this material against itself, keys as in interactions.default
 
-interactions:
+interactions:            # surface-pair properties
   default:               # every pair of materials not set otherwise, and the base of all others
     restitution: 0.5     # -, normal coefficient of restitution, in (0, 1]; default 0.5
     friction: 0.5        # -, Coulomb friction coefficient, >= 0; default 0.5
@@ -32,11 +32,11 @@ interactions:
     adhesive_distance: 0.0           # m, gap over which distance_fraction adhesion acts, >= 0; default 0
     adhesive_force_fraction: 0.0     # -, adhesive force = this x K_n x adhesive_distance, >= 0; default 0
   pairs:                 # list; later entries override earlier ones and the materials' own interaction
-    - materials: [jsc1a, steel]      # the two material names (either order)
-      restitution: 0.3               # seed 001 Table 2, particle-boundary; unset keys come from default
-      friction: 0.7
-      adhesive_distance: 1.0e-4
-      adhesive_force_fraction: 0.0
+    - materials: [jsc1a, steel]      # the two material names, either order (required)
+      restitution: 0.3               # -, seed 001 Table 2 particle-boundary; default interactions.default's
+      friction: 0.7                  # -, >= 0; default interactions.default's
+      adhesive_distance: 1.0e-4      # m, >= 0; default interactions.default's
+      adhesive_force_fraction: 0.0   # -, >= 0; default interactions.default's
 
 contact: contact/hertz_mindlin.yaml   # a file; seed 001's own: contact/seed001_hertz_coulomb.yaml
 # or inline, one sub-model per slot (names from src/core/contact/registry.cpp):
@@ -50,8 +50,8 @@ contact: contact/hertz_mindlin.yaml   # a file; seed 001's own: contact/seed001_
 walls:                   # list; default none. Common keys: type (required), name (default <type><index>),
                          # material (default the first material), enabled (default true), motion (below)
   - type: plane          # infinite plane, or a disc of radius `extent`
-    name: plate
-    material: steel
+    name: plate        # default <type><index>
+    material: steel      # a material name; default the first material
     point: [0, 0, 0]     # m, a point of the plane; default [0, 0, 0]
     normal: [0, 0, 1]    # -, towards the particle side, non-zero; default [0, 0, 1]
     extent: 0.06         # m, disc radius, 0 = unbounded; default 0
@@ -60,8 +60,8 @@ walls:                   # list; default none. Common keys: type (required), nam
       angular_velocity: [0, 0, 0]  # rad/s about origin; default [0, 0, 0]
       # origin: [0, 0, 0]          # m, pivot of the rotation and torque; default the wall's reference point
   - type: cone           # frustum about an axis (a funnel); lateral surface only
-    name: funnel
-    material: steel
+    name: funnel       # default <type><index>
+    material: steel      # a material name; default the first material
     axis_point: [0, 0, 0.03]  # m, origin of the axis coordinate z; default [0, 0, 0]
     axis: [0, 0, 1]      # -, non-zero; default [0, 0, 1]
     z_bottom: 0.0        # m along the axis (required), < z_top
@@ -70,8 +70,8 @@ walls:                   # list; default none. Common keys: type (required), nam
     r_top: 0.015         # m (required), >= 0, not both radii 0
     inside: true         # particles inside the cone; default true
   - type: cylinder       # lateral surface of a circular cylinder
-    name: hopper
-    material: steel
+    name: hopper       # default <type><index>
+    material: steel      # a material name; default the first material
     axis_point: [0, 0, 0.05]  # m; default [0, 0, 0]
     axis: [0, 0, 1]      # -; default [0, 0, 1]
     radius: 0.015        # m (required), > 0
@@ -89,19 +89,19 @@ particles:               # list of insertion blocks, filled in order, each avoid
   - material: jsc1a      # material name; default the first material
     count: 1000          # spheres to place (>= 1), or instead:
     # volume_fraction: 0.3   # solid volume / region volume, in (0, 0.74]
-    region:              # where the spheres go (required)
+    region:              # where the spheres go (required); every key of the shape is required
       shape: cylinder    # box {min, max} | cylinder {base, radius, height} |
                          # frustum {base, r_bottom, r_top, height} |
-                         # funnel {base, r_bottom, r_top, cone_height, cylinder_height}; axis +z
-      base: [0, 0, 0.052]  # m, centre of the bottom face
-      radius: 0.0145     # m
-      height: 0.036      # m
-    size:                # size distribution of diameters (src/core/world/size_distribution.hpp)
+                         # funnel {base, r_bottom, r_top, cone_height, cylinder_height}; axis +z; lengths m
+      base: [0, 0, 0.052]  # m, centre of the bottom face (required)
+      radius: 0.0145     # m, > 0 (required)
+      height: 0.036      # m, > 0 (required)
+    size:                # size distribution of diameters (required; src/core/world/size_distribution.hpp)
       type: monodisperse # monodisperse {diameter} | uniform {min, max} | normal {mean, std} |
                          # lognormal {median, sigma} | discrete {diameters, fractions} |
-                         # sieve {diameters, passing}; see the header for min/max/basis options
-      units: mm          # m | mm | um; default m
-      diameter: 1.5
+                         # sieve {diameters, passing}; see the header for min/max/basis options (required)
+      units: mm          # unit of the lengths below: m | mm | um; default m
+      diameter: 1.5      # in `units`, > 0 (required for monodisperse)
     velocity: [0, 0, 0]  # m/s, initial velocity of every sphere; default [0, 0, 0]
     # seed: 1            # -, this block's insertion seed; default world seed + block index
     method: auto         # auto | random | lattice (jittered FCC, for dense fills); default auto

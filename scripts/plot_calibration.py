@@ -52,7 +52,7 @@ def model_function(cal):
     lo = np.array([cal["parameters"][n]["range"][0] for n in names], float)
     hi = np.array([cal["parameters"][n]["range"][1] for n in names], float)
     coding = rm.get("coding", "physical")
-    terms = rm["terms"]
+    terms = [str(t) for t in rm["terms"]]
     coef = np.array(rm["coefficients"], float)
 
     def code(x):
@@ -175,10 +175,13 @@ def main():
         fig, ax = plt.subplots(figsize=(5.6, 4.6))
         cs = ax.contourf(GI, GJ, Z, levels=20, cmap="viridis")
         fig.colorbar(cs, ax=ax, label="predicted angle (deg)")
-        if math.isfinite(target):
+        if math.isfinite(target) and Z.min() <= target <= Z.max():
             c = ax.contour(GI, GJ, Z, levels=sorted({target - tstd, target, target + tstd}),
                            colors=["w", "r", "w"], linestyles=["--", "-", "--"])
             ax.clabel(c, fmt="%.1f", fontsize=7)
+        elif math.isfinite(target):
+            ax.text(0.5, 0.03, "target %.1f deg outside the model's range [%.1f, %.1f]" % (target, Z.min(), Z.max()),
+                    transform=ax.transAxes, ha="center", fontsize=8, color="w")
         ax.scatter(x[ok, i], x[ok, j], c="k", s=12, label="runs")
         ax.scatter([answer[i]], [answer[j]], marker="*", s=160, c="tab:orange", label="answer")
         ax.set_xlabel(names[i])

@@ -224,11 +224,12 @@ bool CalibrationNode::on_calibrate(regolith::Calibrate::Request& req, regolith::
 }
 
 void CalibrationNode::calibrate_locked(calibration::AorCalibrationOptions o, regolith::Calibrate::Response& res) {
-  const std::string id = "calibration_" + stamp();
+  const std::string when = stamp();
+  const std::string id = "calibration_" + when;
   o.output_dir = (fs::path(settings_.output_root) / "calibration" / id).string();
   if (o.material_yaml.empty()) {
     const std::string name = o.material_name.empty() ? "calibrated" : o.material_name;
-    o.material_yaml = (fs::path(settings_.output_root) / "materials" / (name + "_" + id + ".yaml")).string();
+    o.material_yaml = (fs::path(settings_.output_root) / "materials" / (name + "_" + when + ".yaml")).string();
   }
   o.base.vtk_interval = settings_.publish_particles ? settings_.vtk_interval : 0;
   ROS_INFO_STREAM("calibrate " << id << ": " << o.design << " design over " << o.parameters.size()
@@ -245,7 +246,7 @@ void CalibrationNode::calibrate_locked(calibration::AorCalibrationOptions o, reg
     if (milestone || throttle.pass(p.phase + p.run_id + p.aor.phase)) {
       regolith::Progress m = to_msg(p);
       m.task = "calibrate";
-      if (m.run_id.empty()) m.run_id = id;
+      m.run_id = m.run_id.empty() ? id : id + "/" + m.run_id;
       progress_pub_.publish(m);
     }
   };

@@ -100,6 +100,11 @@ void read_aor(const ros::NodeHandle& nh, CalibrationNodeSettings& s) {
   for (const auto& [key, field] : geometry) read_number(nh, std::string("aor/geometry/") + key, *field);
   read_number(nh, "aor/measure/crop_top_d50", c.measure.crop_top_d50);
   read_number(nh, "aor/measure/crop_bottom_d50", c.measure.crop_bottom_d50);
+  read_number(nh, "aor/measure/bin_width_d50", c.measure.bin_width_d50);
+  read_number(nh, "aor/measure/section_half_thickness_d50", c.measure.section_half_thickness_d50);
+  long min_points = c.measure.min_points_per_side;
+  read_int(nh, "aor/measure/min_points_per_side", min_points, 2);
+  c.measure.min_points_per_side = int(min_points);
   long sections = c.measure.num_sections;
   read_int(nh, "aor/measure/num_sections", sections, 1);
   c.measure.num_sections = int(sections);

@@ -84,7 +84,8 @@ struct Args {
   int warm = 1000, steps = 4000;
   std::string work;
   bool prepare_only = false;
-  int prep_threads = 2;
+  int prep_threads = 1;
+  double inner = 0;  // inner-list margin (m), 0 = the engine's default
 };
 
 struct Geometry {
@@ -350,6 +351,7 @@ int run(const Args& a) {
   configure(w, a.threads);
   CacheHeader h;
   load_cache(path, w, h);
+  if (a.inner > 0) w.neighbors().set_inner_margin(a.inner);
   const long n = long(w.particles().size());
   const auto builds0 = w.neighbors().builds();
   auto tw = std::chrono::steady_clock::now();
@@ -379,6 +381,9 @@ int run(const Args& a) {
   std::printf("neighbor_pairs_per_particle %.3f rebuilds_in_window %llu rebuilds_in_warmup %llu\n",
               pairs / a.steps / double(n), (unsigned long long)(w.neighbors().builds() - builds1),
               (unsigned long long)(builds1 - builds0));
+  std::printf("inner_pairs_per_particle %.3f (at the end) inner_margin_m %.3g inner_builds %llu\n",
+              double(w.neighbors().inner_size()) / double(n), w.neighbors().inner_margin(),
+              (unsigned long long)w.neighbors().inner_builds());
   std::printf("peak_memory_bytes_per_particle %.1f (VmHWM %.1f MB minus baseline %.1f MB, / N)\n", peak / double(n),
               vm_hwm_bytes() / 1e6, base / 1e6);
   std::printf("kinetic_energy_end %.6e reorders %llu\n", w.kinetic_energy(), (unsigned long long)w.reorders());
@@ -408,11 +413,12 @@ int main(int argc, char** argv) {
     else if (s == "--steps") a.steps = std::stoi(next());
     else if (s == "--work") a.work = next();
     else if (s == "--prep-threads") a.prep_threads = std::stoi(next());
+    else if (s == "--inner") a.inner = std::stod(next());
     else if (s == "--prepare") a.prepare_only = true;
     else {
       std::fprintf(stderr,
                    "usage: regolith_bench --n N --threads T [--work DIR] [--warm 1000] [--steps 4000]\n"
-                   "                      [--prepare] [--prep-threads 2]\n");
+                   "                      [--prepare] [--prep-threads 1]\n");
       return 2;
     }
   }

@@ -176,19 +176,15 @@ int run(const Args& args) {
   if (!args.out.empty()) cfg.output.folder = args.out;
   if (args.steps > 0) cfg.run = {0, std::uint64_t(args.steps), cfg.run.progress_interval};
   if (args.time > 0) cfg.run = {args.time, 0, cfg.run.progress_interval};
-  if (cfg.run.time <= 0 && cfg.run.steps == 0) cfg.run.time = 0.25;  // seconds of pouring
+  if (cfg.run.time <= 0 && cfg.run.steps == 0) cfg.run.time = 0.15;  // s: the default bed is at rest by 0.12 s
   if (cfg.particles.empty()) throw std::invalid_argument(config_path + ": no 'particles' to pour");
 
   World w;
   build_world(cfg, w);
   const double t_insert = elapsed();
   w.initialise();
-  if (!args.restart.empty()) {
-    const CheckpointInfo info = restore_checkpoint(w, args.restart);
-    std::printf("restarted from %s at t = %.4f s (step %llu)%s\n", args.restart.c_str(), info.time,
-                (unsigned long long)info.steps,
-                info.threads != w.settings().threads ? " with another thread count: not bit-identical" : "");
-  }
+  CheckpointInfo restart;
+  if (!args.restart.empty()) restart = restore_checkpoint(w, args.restart);
   const std::size_t n = w.particles().size();
   const std::uint64_t step0 = w.steps();
   const double t0 = w.time();
@@ -211,6 +207,10 @@ int run(const Args& args) {
               w.contact_model().spec().tangential.c_str(), w.contact_model().spec().rolling.c_str(),
               w.contact_model().spec().adhesion.c_str(), w.dt(), w.critical_time_step(),
               (unsigned long long)(end_step - step0), end_step * w.dt());
+  if (!args.restart.empty())
+    std::printf("  restarted from %s at t = %.4f s (step %llu)%s\n", args.restart.c_str(), restart.time,
+                (unsigned long long)restart.steps,
+                restart.threads != w.settings().threads ? ", saved with another thread count: not bit-identical" : "");
 
   VtkSeries series(cfg.output.folder, cfg.output.format, cfg.output.walls, cfg.output.wall_resolution);
   FrameClock clock(cfg.output, t0);
@@ -254,6 +254,7 @@ int run(const Args& args) {
       }
     }
   } catch (const SimulationError& e) {
+    std::fflush(stdout);
     std::fprintf(stderr, "regolith_pour: the simulation went unstable: %s\n", e.what());
     status = 3;
   }
@@ -297,23 +298,31 @@ int run(const Args& args) {
 int main(int argc, char** argv) {
   try {
     return run(parse_args(argc, argv));
-  } catch (const UsageError& e) {
-    std::fprintf(stderr, "regolith_pour: %s\n%s", e.what(), kUsage);
-    return 2;
-  } catch (const std::invalid_argument& e) {
-    std::fprintf(stderr, "regolith_pour: error: %s\n", e.what());
-    return 1;
-  } catch (const CheckpointError& e) {
-    std::fprintf(stderr, "regolith_pour: error: %s\n", e.what());
-    return 1;
-  } catch (const SimulationError& e) {
-    std::fprintf(stderr, "regolith_pour: the simulation went unstable: %s\n", e.what());
-    return 3;
-  } catch (const std::ios_base::failure& e) {
-    std::fprintf(stderr, "regolith_pour: output failed: %s\n", e.what());
-    return 4;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "regolith_pour: error: %s\n", e.what());
-    return 1;
+  } catch (...) {
+    std::fflush(stdout);  // progress so far first, then the reason
+    try {
+      throw;
+    } catch (const UsageError& e) {
+      std::fprintf(stderr, "regolith_pour: %s (see regolith_pour --help)\n", e.what());
+      return 2;
+    } catch (const std::invalid_argument& e) {
+      std::fprintf(stderr, "regolith_pour: error: %s\n", e.what());
+      return 1;
+    } catch (const CheckpointError& e) {
+      std::fprintf(stderr, "regolith_pour: error: %s\n", e.what());
+      return 1;
+    } catch (const SimulationError& e) {
+      std::fprintf(stderr, "regolith_pour: the simulation went unstable: %s\n", e.what());
+      return 3;
+    } catch (const std::ios_base::failure& e) {
+      std::fprintf(stderr, "regolith_pour: output failed: %s\n", e.what());
+      return 4;
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "regolith_pour: error: %s\n", e.what());
+      return 1;
+    } catch (...) {
+      std::fprintf(stderr, "regolith_pour: error: unknown exception\n");
+      return 1;
+    }
   }
 }

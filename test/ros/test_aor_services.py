@@ -155,14 +155,16 @@ class TestAorServices(unittest.TestCase):
                     "    measured: {angle_of_repose_deg: 20.0, angle_of_repose_deg_std: 8.0}\n")
         material = os.path.join(self.tmp, "materials", "moon.yaml")
         req = CalibrateRequest(design="factorial", parameter_names=["friction"], lower=[0.3], upper=[0.8],
-                               levels=3, recording_set=folder, output_material=material)
+                               levels=4, recording_set=folder, output_material=material)
         res = self.calibrate(req)
         self.assertTrue(res.success, res.message)
         r = res.result
         self.assertEqual(r.design, "factorial")
-        self.assertEqual(r.runs, 3)
-        self.assertEqual(len(r.run_angles_deg), 3)
-        self.assertEqual(len(r.design_points), 3)
+        # 4 levels: the linear fit (2 coefficients) survives one failed tiny run.
+        self.assertEqual(r.runs, 4)
+        self.assertEqual(len(r.run_angles_deg), 4)
+        self.assertEqual(len(r.design_points), 4)
+        self.assertLessEqual(r.failed_runs, 1)
         self.assertAlmostEqual(r.gravity_m_s2, 1.62)
         self.assertIn("#aor-moon", r.target_source)
         self.assertAlmostEqual(r.target_angle_deg, 20.0)
@@ -189,7 +191,7 @@ class TestAorServices(unittest.TestCase):
         for ph in ("design", "run", "fit", "inverse", "confirm", "done"):
             self.assertIn(ph, phases)
         runs = [m for m in self.c.aor if "/run_" in m.run_id]
-        self.assertGreaterEqual(len(runs), 3, "design runs not published on /aor/result")
+        self.assertGreaterEqual(len(runs), 4, "design runs not published on /aor/result")
 
     def test_05_still_serving(self):
         self.call_fast(self.calibrate, CalibrateRequest(parameter_names=["x"], lower=[0], upper=[1]),

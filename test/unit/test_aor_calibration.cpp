@@ -229,6 +229,7 @@ TEST(AorCalibration, Seed001MorrisStepwise) {
   o.base = seed000_base();
   o.base.contact.tangential = "linear_coulomb";  // reads tangential_stiffness_ratio
   o.base.contact.adhesion = "distance_fraction";
+  o.output_dir = temp_dir("morris").string();
   AorCalibrationCallbacks cb;
   cb.runner = fake.runner();
   const AorCalibrationResult r = run_aor_calibration(o, cb);
@@ -248,6 +249,10 @@ TEST(AorCalibration, Seed001MorrisStepwise) {
   EXPECT_LT(r.morris.factor("tangential_stiffness_ratio").mu_star, 2.0);  // noise only
   EXPECT_TRUE(r.inverse.reachable) << r.inverse.message;
   EXPECT_TRUE(r.within_target_std) << r.summary();
+  // The Morris measures travel in the material file (for scripts/plot_calibration.py).
+  const MaterialFile m = read_material_yaml(r.material_yaml);
+  EXPECT_NE(m.calibration_yaml.find("mu_star"), std::string::npos);
+  EXPECT_EQ(m.contact.adhesion, "distance_fraction");
 }
 
 TEST(AorCalibration, LatinHypercubeSizeAndSkippedConfirmation) {

@@ -325,6 +325,47 @@ TEST(AorRun, TinyFunnelFormsAPileAndStopsOnKineticEnergy) {
   fs::remove_all(out);
 }
 
+TEST(AorRun, TinyLiftedFunnelFollowsThePileTip) {
+  AorConfig c = tiny_cylinder(0.4, 0.1);
+  c.method = "funnel_lifted";  // seed 000: the outlet stays lift_gap_diameters d50 above the tip
+  c.funnel_outlet_diameter = 0.021;
+  c.funnel_top_diameter = 0.06;
+  c.funnel_cone_height = 0.03;
+  c.funnel_cylinder_height = 0.0;
+  const AorResult r = run_angle_of_repose(c);
+  ASSERT_TRUE(r.ok) << r.error;
+  const double d = c.d50, outlet = r.metrics.at("funnel_outlet_height_m");
+  std::printf("funnel_lifted mu=0.4 mu_r=0.1: %.2f deg, outlet rose from %.1f to %.1f mm, pile %.1f mm high\n",
+              r.angle_deg, 1e3 * c.lift_gap_diameters * d, 1e3 * outlet, 1e3 * r.measurement.pile_height_m);
+  EXPECT_TRUE(std::isfinite(r.angle_deg));
+  EXPECT_EQ(r.metrics.at("particles_in_funnel"), 0.0);
+  EXPECT_EQ(r.metrics.at("terminated_on_ke"), 1.0);
+  EXPECT_GT(outlet, c.lift_gap_diameters * d + d);  // it rose
+  const double gap = (outlet - r.measurement.apex_z_m) / d;
+  EXPECT_GT(gap, 2.0);
+  EXPECT_LT(gap, 7.0);
+}
+
+TEST(AorRun, TinyClumpPile) {
+  const std::string tmpl = ::testing::TempDir() + "/aor_dimer.yaml";
+  {
+    std::ofstream f(tmpl);
+    f << "name: dimer\nunits: mm\nspheres:\n  - [0, 0, 0, 1.5]\n  - [1.8, 0, 0, 1.5]\n";
+  }
+  AorConfig c = tiny_cylinder(0.6, 0.3);
+  c.shape = tmpl;
+  c.particles = 200;  // clumps: 400 spheres
+  const AorResult r = run_angle_of_repose(c);
+  fs::remove(tmpl);
+  ASSERT_TRUE(r.ok) << r.error;
+  std::printf("cylinder_lift, 200 dimers: %.2f +- %.2f deg, %zu spheres on the plate\n", r.angle_deg,
+              r.angle_std_deg, r.particles);
+  EXPECT_GT(r.angle_deg, 10.0);
+  EXPECT_LT(r.angle_deg, 60.0);
+  EXPECT_EQ(r.particles, 400u);
+  EXPECT_EQ(r.metrics.at("terminated_on_ke"), 1.0);
+}
+
 TEST(AorRun, AngleRisesWithFriction) {
   const AorResult& lo = tiny_run(0.2, 0.3).result;
   const AorResult& hi = tiny_run(0.6, 0.3).result;

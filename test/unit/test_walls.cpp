@@ -257,6 +257,14 @@ TEST(ConeWall, ClosestPointOnTheGeneratrix) {
   EXPECT_VEC_NEAR(c[1].point, Vec3(-0.6, 0, 0.8), kTol);
   EXPECT_EQ(cone.kind(), "cone");
   EXPECT_NEAR(cone.radius_at(2), 1.5, kTol);
+  // the same cone from its apex and half-angle atan(3/4)
+  const ConeWall same = ConeWall::from_apex(Vec3::Zero(), Vec3::UnitZ(), std::atan(0.75), 0, 4);
+  EXPECT_NEAR(same.r_top(), 3, kTol);
+  EXPECT_EQ(same.r_bottom(), 0);
+  c = touch(same, Vec3(1, 0, 2), 0.5);
+  ASSERT_EQ(c.size(), 1u);
+  EXPECT_NEAR(c[0].distance, 0.4, kTol);
+  EXPECT_THROW(ConeWall::from_apex(Vec3::Zero(), Vec3::UnitZ(), 2.0, 0, 1), std::invalid_argument);
 }
 
 TEST(ConeWall, SphereOnTheAxisTouchesARingAsTwoOppositeContacts) {
@@ -383,6 +391,9 @@ TEST(MeshWall, PlateDiagonalGivesOneContact) {
       ASSERT_EQ(k.size(), 1u) << "at " << s << " offset " << off;
       EXPECT_NEAR(k[0].distance, 0.05, 1e-12);
       EXPECT_VEC_NEAR(k[0].normal, Vec3(0, 0, 1), 1e-9);
+      // rounding-level offsets keep one owner (the lower index), so history is not reset
+      if (std::fabs(off) <= 1e-12) EXPECT_EQ(k[0].feature, 0);
+      if (std::fabs(off) >= 1e-6) EXPECT_EQ(k[0].feature, off > 0 ? 0 : 1);
     }
   // the plate's corners and outer edges: one contact with the true distance
   for (const Vec3& c : {Vec3(0, 0, 0.05), Vec3(1, 1, 0.05), Vec3(-0.03, -0.04, 0), Vec3(1.03, 1.04, 0),

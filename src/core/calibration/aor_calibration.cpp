@@ -712,7 +712,9 @@ void write_material_yaml(const std::string& path, const AorCalibrationResult& r,
   e << YAML::Key << "kind" << YAML::Value << r.model_kind;
   e << YAML::Key << "equation" << YAML::Value << r.model.equation(6);
   e << YAML::Key << "coding" << YAML::Value << coding_key(r.model.coding());
-  e << YAML::Key << "terms" << YAML::Value << YAML::Flow << r.model.term_names();
+  e << YAML::Key << "terms" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+  for (const std::string& t : r.model.term_names()) e << YAML::DoubleQuoted << t;  // "1" stays a string
+  e << YAML::EndSeq;
   e << YAML::Key << "coefficients" << YAML::Value;
   emit_vector(e, r.model.coefficients());
   e << YAML::Key << "r_squared" << YAML::Value << r.r_squared;

@@ -26,6 +26,15 @@ ConeWall::ConeWall(const Vec3& axis_point, const Vec3& axis, double z_bottom, do
   origin = point_;
 }
 
+ConeWall ConeWall::from_apex(const Vec3& apex, const Vec3& axis, double half_angle, double z_bottom,
+                             double z_top, bool inside) {
+  if (!(half_angle > 0 && half_angle < kPi / 2))
+    throw std::invalid_argument("cone: half angle must lie in (0, pi/2) rad");
+  if (!(z_bottom >= 0)) throw std::invalid_argument("cone: z_bottom must be >= 0 from the apex");
+  const double k = std::tan(half_angle);
+  return ConeWall(apex, axis, z_bottom, k * z_bottom, z_top, k * z_top, inside);
+}
+
 double ConeWall::radius_at(double z) const { return rb_ + (z - zb_) * (rt_ - rb_) / (zt_ - zb_); }
 
 // Closest point of the generatrix in one meridian half-plane spanned by the axis and er, where the

@@ -3,7 +3,8 @@
 // z_bottom and r_top at z_top along the axis from axis_point, lateral surface only. A radius of 0
 // makes that end an apex. The contact is the closest point of the surface, found in the meridian
 // half-plane of the sphere centre: distance to the generatrix segment, clamped to its ends, whose
-// ends are the two rim circles (edges, with their own contact features).
+// ends are the two rim circles (edges, with their own contact features). One-sided like
+// CylinderWall: particles inside (a funnel) or outside (a tip), rims from every side.
 //
 // Inside a funnel a sphere near the axis can touch the surface all around a ring (a grain sitting
 // in an outlet narrower than itself). One closest point would push it off the axis and back each
@@ -21,6 +22,10 @@ class ConeWall : public Wall {
   // Throws std::invalid_argument unless z_bottom < z_top, both radii >= 0 and not both 0.
   ConeWall(const Vec3& axis_point, const Vec3& axis, double z_bottom, double r_bottom,
            double z_top, double r_top, bool inside = true);
+  // The cone of half-angle `half_angle` (rad, in (0, pi/2)) with its apex at `apex`, cut to
+  // [z_bottom, z_top] along the axis from the apex (z_bottom = 0 keeps the apex).
+  static ConeWall from_apex(const Vec3& apex, const Vec3& axis, double half_angle, double z_bottom,
+                            double z_top, bool inside = true);
 
   void find_contacts(const Vec3& c, double r, double range,
                      std::vector<WallContactPoint>& out) const override;

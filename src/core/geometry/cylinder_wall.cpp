@@ -85,9 +85,9 @@ void CylinderWall::advance(double dt) {
 
 SurfaceMesh CylinderWall::surface(double resolution) const {
   SurfaceMesh m;
-  const double a = std::isfinite(z0_) ? z0_ : std::min(-50 * resolution, z1_ - 50 * resolution);
-  const double b = std::isfinite(z1_) ? z1_ : std::max(50 * resolution, z0_ + 50 * resolution);
   const double res = resolution > 0 ? resolution : radius_ / 8;
+  const double a = std::isfinite(z0_) ? z0_ : std::min(-50 * res, z1_ - 50 * res);
+  const double b = std::isfinite(z1_) ? z1_ : std::max(50 * res, z0_ + 50 * res);
   const int seg = std::clamp(int(std::ceil(2 * kPi * radius_ / res)), 12, 720);
   const Vec3 u = ref_, v = axis_.cross(u);
   for (int k = 0; k < seg; ++k) {

@@ -4,6 +4,9 @@
 // It may be bounded to [z0, z1] along the axis, measured from axis_point; beyond an end the rim
 // circle is the nearest part of the surface and acts as an edge. The radius can change at a
 // prescribed rate, which is how a stress-controlled (servo) cell moves its membrane.
+// The lateral surface is one-sided, like PlaneWall: a centre up to one radius behind it is still
+// pushed back to the particle side, so a fast grain cannot leak through. (A grain that went over
+// the rim and touches the outside of an inside cylinder is pushed in as well.)
 #include <limits>
 
 #include "geometry/wall.hpp"

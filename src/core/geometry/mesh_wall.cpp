@@ -228,16 +228,17 @@ void MeshWall::find_contacts(const Vec3& c, double r, double range,
     }
     return false;
   };
+  // Coincident points go to the lowest triangle index (hits are in triangle order), whatever
+  // region each triangle found: the owner, and so the contact history, does not flicker when
+  // rounding moves the point across a shared edge.
   kept.clear();
-  for (int pass = 0; pass < 2; ++pass)  // faces first: they own points they share with edges
-    for (std::size_t i = 0; i < hits.size(); ++i) {
-      const Hit& h = hits[i];
-      if (h.face != (pass == 0)) continue;
-      bool keep = h.face || !on_nearer_triangle(h);
-      for (std::size_t k : kept)
-        if (keep && (hits[k].p - h.p).squaredNorm() <= eps2) keep = false;
-      if (keep) kept.push_back(i);
-    }
+  for (std::size_t i = 0; i < hits.size(); ++i) {
+    const Hit& h = hits[i];
+    bool keep = h.face || !on_nearer_triangle(h);
+    for (std::size_t k : kept)
+      if (keep && (hits[k].p - h.p).squaredNorm() <= eps2) keep = false;
+    if (keep) kept.push_back(i);
+  }
   for (std::size_t k : kept) {
     const Hit& h = hits[k];
     const Tri& t = tris_[h.tri];

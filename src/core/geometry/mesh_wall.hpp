@@ -12,7 +12,7 @@
 //     contains p has its own closest point elsewhere: the distance over a triangle is convex, so
 //     that triangle is nearer and p is not a minimum;
 //   - closest points that coincide (both triangles of an edge reporting the same point) are kept
-//     once, by a face before an edge, then by the lowest triangle index.
+//     once, by the lowest triangle index, so the owner does not flicker with rounding.
 // "Contains" is geometric (within a tolerance), so STL triangle soups need no vertex welding. At a
 // concave edge the shallower overlap of the two faces is dropped, as on a smooth surface.
 // The feature id of a contact is its triangle index (so history restarts when a sphere slides

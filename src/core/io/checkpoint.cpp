@@ -226,6 +226,8 @@ Snapshot parse(const std::string& path) {
   s.settings.threads = r.get<std::int32_t>("threads");
   s.info.threads = s.settings.threads;
   s.effective_skin = r.get<double>("effective skin");
+  s.settings.spatial_sort = r.get<std::uint8_t>("spatial_sort") != 0;
+  s.settings.spatial_sort_min = r.get<std::uint64_t>("spatial_sort_min");
 
   r.section("MODL");
   const std::uint64_t nmat = r.get<std::uint64_t>("material count");
@@ -391,6 +393,8 @@ void save_checkpoint(const World& w, const std::string& path, const CheckpointEx
   o.put(st.max_step_travel);
   o.put<std::int32_t>(st.threads);
   o.put(cw.neighbors().skin());
+  o.put<std::uint8_t>(st.spatial_sort ? 1 : 0);  // the particle order, hence the summation order
+  o.put<std::uint64_t>(st.spatial_sort_min);
 
   o.section("MODL");
   o.put<std::uint64_t>(std::uint64_t(cw.materials().size()));
@@ -549,10 +553,14 @@ CheckpointInfo restore_checkpoint(World& w, const std::string& path, CheckpointE
   Particles& p = w.particles();
   p = s.p;
   w.wall_history() = s.wall_hist;
+  // Settings that shape the evolution come from the file; threads stay the caller's choice
+  // (bit-identity needs the saved count).
   WorldSettings& st = w.settings();
-  const int threads = st.threads;  // the caller's choice; bit-identity needs the saved count
-  st = s.settings;
-  st.threads = threads;
+  st.gravity = s.settings.gravity;
+  st.time_step_safety = s.settings.time_step_safety;
+  st.max_step_travel = s.settings.max_step_travel;
+  st.spatial_sort = s.settings.spatial_sort;
+  st.spatial_sort_min = s.settings.spatial_sort_min;
   st.time_step = s.dt;
   st.skin = s.effective_skin;
   w.initialise();

@@ -3,9 +3,10 @@
 // (radius, velocity, angular_velocity, force, contacts, id, material), walls as triangle meshes in
 // a file of their own, and .pvd collections that give every frame its simulated time.
 //
-// Two encodings: XML PolyData (.vtp, raw appended binary, the default: compact and exact) and
-// legacy binary (.vtk, big-endian as that format requires; the time travels as a TIME field, and
-// a .vtk.series file lists the frames with times for ParaView >= 5.5).
+// Two encodings: XML PolyData (.vtp, raw appended binary, the default: compact and exact; the time
+// is also a TimeValue field array) and legacy binary (.vtk, big-endian as that format requires;
+// time and step as TIME / CYCLE field arrays, and a .vtk.series file lists the frames with times
+// for ParaView >= 5.5, whose .pvd reader is meant for XML files).
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -16,7 +17,7 @@ class World;
 
 enum class VtkFormat { Xml, Legacy };
 
-// One-file writers. time = simulated time stored in the file (FieldData TimeValue / TIME).
+// One-file writers; the world's clock is stored in the file.
 void write_particles_vtp(const World& w, const std::string& path);
 void write_particles_legacy(const World& w, const std::string& path);
 // resolution: tessellation length of curved walls (m); <= 0 picks twice the largest radius.

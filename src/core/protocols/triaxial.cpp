@@ -54,6 +54,7 @@ void non_negative(double v, const std::string& field, const char* unit) {
 
 std::string fmt(double v) {
   if (std::isinf(v)) return v > 0 ? ".inf" : "-.inf";
+  if (std::isnan(v)) return ".nan";
   std::ostringstream s;
   s.precision(17);
   s << v;
@@ -203,7 +204,10 @@ TriaxialConfig::TriaxialConfig() {
   membrane.restitution = 0.5;
   contact.normal = "hertz";
   contact.damping = "restitution";
-  contact.tangential = "mindlin_history";
+  // PFC's linear contact: a spring and a Coulomb slider without a tangential dashpot. The
+  // mindlin_history model's dashpot shares the Coulomb cap and, with restitution 0.5, leaves dense
+  // sphere packings with a peak friction angle near 10 deg whatever the friction (see the report).
+  contact.tangential = "linear_coulomb";
   contact.rolling = "none";
   contact.adhesion = "none";
   contact.bond = "none";
@@ -419,9 +423,11 @@ void TriaxialConfig::set_parameter(const std::string& name, double value) {
   if (!std::isfinite(value) && name.rfind("bond_", 0) != 0) bad(name, "must be a finite number");
   if (name == "d_scale") {
     positive(value, name, "-");
-    d_min *= value;
-    d_max *= value;
-    validate();
+    TriaxialConfig copy = *this;
+    copy.d_min *= value;
+    copy.d_max *= value;
+    copy.validate();
+    *this = copy;
     return;
   }
   TriaxialConfig copy = *this;
@@ -590,7 +596,8 @@ class PressureMembrane : public ForceHook {
       }
     if (!filled) return;
     radius_ = sum / double(filled);
-    const double area = 2 * kPi * radius_ * H / double(best_.size());
+    // the load of an empty cell (a gap between spheres) goes to the others: the total is exact
+    const double area = 2 * kPi * radius_ * H / double(filled);
     loaded_ = filled;
     for (std::size_t k = 0; k < best_.size(); ++k) {
       if (best_[k] < 0) continue;
@@ -813,6 +820,51 @@ class Runner {
     return v;
   }
   double porosity(const Stresses& s) const { return 1 - solid_volume() / (kPi * s.radius * s.radius * s.height); }
+  // Porosity of the core, one largest diameter away from every boundary (the cell porosity counts
+  // the looser layers along the walls, which are thick when the spheres are scaled up): the
+  // fraction of a regular grid of points (spacing d_min / 5) in the core that no sphere covers.
+  double core_porosity(const Stresses& s) const {
+    const Particles& p = w_.particles();
+    const double m = psd_.max(), zb = bot_->point().z() + m, zt = top_->point().z() - m, rc = s.radius - m;
+    if (!(zt > zb && rc > 0) || p.size() == 0) return NAN;
+    double rmax = 0;
+    for (double r : p.radius) rmax = std::max(rmax, r);
+    const double cell = 2 * rmax, lo = -s.radius - cell, zlo = bot_->point().z() - cell;
+    const int nx = int(2 * (s.radius + cell) / cell) + 1, nz = int((top_->point().z() - zlo + cell) / cell) + 1;
+    std::vector<std::vector<std::uint32_t>> bins(std::size_t(nx) * nx * nz);
+    auto bin = [&](double x, double y, double z) {
+      const int a = std::clamp(int((x - lo) / cell), 0, nx - 1), b = std::clamp(int((y - lo) / cell), 0, nx - 1),
+                c = std::clamp(int((z - zlo) / cell), 0, nz - 1);
+      return (std::size_t(c) * nx + b) * nx + a;
+    };
+    for (std::size_t i = 0; i < p.size(); ++i) bins[bin(p.x[i].x(), p.x[i].y(), p.x[i].z())].push_back(std::uint32_t(i));
+    const double h = psd_.min() / 5;
+    std::size_t inside = 0, total = 0;
+    for (double z = zb + 0.5 * h; z < zt; z += h)
+      for (double y = -rc + 0.5 * h; y < rc; y += h)
+        for (double x = -rc + 0.5 * h; x < rc; x += h) {
+          if (x * x + y * y > rc * rc) continue;
+          ++total;
+          const int a = std::clamp(int((x - lo) / cell), 0, nx - 1), b = std::clamp(int((y - lo) / cell), 0, nx - 1),
+                    c = std::clamp(int((z - zlo) / cell), 0, nz - 1);
+          bool hit = false;
+          for (int dc = -1; dc <= 1 && !hit; ++dc)
+            for (int db = -1; db <= 1 && !hit; ++db)
+              for (int da = -1; da <= 1 && !hit; ++da) {
+                const int A = a + da, B = b + db, C = c + dc;
+                if (A < 0 || B < 0 || C < 0 || A >= nx || B >= nx || C >= nz) continue;
+                for (std::uint32_t i : bins[(std::size_t(C) * nx + B) * nx + A]) {
+                  const Vec3 d = p.x[i] - Vec3(x, y, z);
+                  if (d.squaredNorm() < p.radius[i] * p.radius[i]) {
+                    hit = true;
+                    break;
+                  }
+                }
+              }
+          if (hit) ++inside;
+        }
+    return total ? 1 - double(inside) / double(total) : NAN;
+  }
   // Translational kinetic energy per particle / (sigma3 x mean particle volume): rattlers may spin
   // for ever (nothing brakes a free sphere's spin), so rotation is left out.
   double ke_ratio() const {
@@ -934,26 +986,41 @@ class Runner {
   }
 
   // ------------------------------------------------------------------ phases
+  // Frictionless growth towards the final radii: at full rate (expansion_time for the whole growth)
+  // while the spheres are a gas, slowing down as contacts form (mean coordination towards 4) and as
+  // the mean wall stress approaches the confining stress; it stops at the final radii or once the
+  // packing carries the confining stress (jammed looser than the target).
   void expand() {
     phase_ = "expand";
     set_friction(0.0, 0.0);  // frictionless: no jamming looser than random close packing
     init_world();
-    const double s0 = scale_;
-    const long steps = std::max(100L, long(std::ceil(c_.expansion_time / w_.dt())));
-    for (long k = 1; k <= steps; ++k) {
-      const double target = s0 + (1 - s0) * double(k) / double(steps);
-      scale_radii(target / scale_);
+    const double rate_max = std::log(1.0 / scale_) / c_.expansion_time;
+    const double t0 = w_.time();
+    while (scale_ < 1) {
+      const Stresses s = measure();
+      const double z = 2.0 * double(w_.touching_pairs()) / double(w_.particles().size());
+      // jammed (a contact network, not the collisions of a gas, carries the stress): the compact
+      // phase takes it from here
+      if (s.mean >= s3_ && z >= 5) break;
+      const double slow = std::clamp(1 - z / 4, 0.03, 1.0);
+      const double f = std::min(1 + rate_max * slow * w_.dt(), 1.0 / scale_);
+      scale_radii(f);
       step();
+      if (w_.time() - t0 > c_.max_phase_time + c_.expansion_time) {
+        res_.warnings.push_back("expand: stopped after " + fmt(w_.time() - t0) + " s at radius scale " + fmt(scale_));
+        break;
+      }
     }
-    // the radii now hold the final distribution exactly (up to rounding): set them so
-    Particles& p = w_.particles();
-    for (std::size_t i = 0; i < p.size(); ++i) {
-      const double f = target_r_[p.id[i]] / p.radius[i];
-      p.radius[i] *= f;
-      p.mass[i] *= f * f * f;
-      p.inertia[i] *= std::pow(f, 5);
+    if (scale_ >= 1 - 1e-12) {  // the radii now hold the final distribution: set them exactly
+      Particles& p = w_.particles();
+      for (std::size_t i = 0; i < p.size(); ++i) {
+        const double f = target_r_[p.id[i]] / p.radius[i];
+        p.radius[i] *= f;
+        p.mass[i] *= f * f * f;
+        p.inertia[i] *= std::pow(f, 5);
+      }
+      scale_ = 1;
     }
-    scale_ = 1;
     fraction_ = 0.1;
   }
 
@@ -967,7 +1034,8 @@ class Runner {
     while (true) {
       const Stresses s = measure();
       const double err = (s3_ - s.mean) / s3_;
-      const double rate = c_.compact_strain_rate * std::clamp(err, -1.0, 1.0);
+      // shrinking only gently: a fast release unjams the packing, which then re-jams loose
+      const double rate = c_.compact_strain_rate * std::clamp(err, -0.1, 1.0);
       scale_radii(1 + rate * w_.dt());
       step();
       const double t = w_.time() - t0;
@@ -1024,6 +1092,7 @@ class Runner {
     stop_walls();
     const Stresses s = measure();
     res_.porosity_consolidated = porosity(s);
+    res_.porosity_core = core_porosity(s);
     if (std::fabs(res_.porosity_consolidated - c_.porosity) > 0.01)
       res_.warnings.push_back("porosity after consolidation " + fmt(res_.porosity_consolidated) + " differs from the target " +
                               fmt(c_.porosity) + " by more than 0.01 (a target denser than frictionless random close "
@@ -1188,6 +1257,7 @@ void fill_metrics(TriaxialResult& r) {
   m["inertial_number"] = r.inertial_number;
   m["porosity_target"] = r.porosity_target;
   m["porosity"] = r.porosity_consolidated;
+  m["porosity_core"] = r.porosity_core;
   m["sample_height_m"] = r.height0;
   m["sample_diameter_m"] = r.diameter0;
   m["servo_error_mean"] = r.servo_error_mean;
@@ -1282,6 +1352,7 @@ void write_triaxial_result_yaml(const TriaxialResult& r, const std::string& path
   e << YAML::Key << "inertial_number" << YAML::Value << fmt(r.inertial_number);
   e << YAML::Key << "porosity_target" << YAML::Value << fmt(r.porosity_target);
   e << YAML::Key << "porosity_consolidated" << YAML::Value << fmt(r.porosity_consolidated);
+  e << YAML::Key << "porosity_core" << YAML::Value << fmt(r.porosity_core);
   e << YAML::Key << "height0" << YAML::Value << fmt(r.height0);
   e << YAML::Key << "diameter0" << YAML::Value << fmt(r.diameter0);
   e << YAML::Key << "servo_error_mean" << YAML::Value << fmt(r.servo_error_mean);
@@ -1331,6 +1402,7 @@ TriaxialResult read_triaxial_result_yaml(const std::string& path) {
     d("inertial_number", r.inertial_number);
     d("porosity_target", r.porosity_target);
     d("porosity_consolidated", r.porosity_consolidated);
+    d("porosity_core", r.porosity_core);
     d("height0", r.height0);
     d("diameter0", r.diameter0);
     d("servo_error_mean", r.servo_error_mean);

@@ -60,7 +60,7 @@ struct TriaxialConfig {
   // --- confinement
   double confining_stress = 12500;        // Pa
   std::string lateral = "servo_cylinder"; // servo_cylinder | pressure_membrane
-  double servo_gain = 0.05;               // fraction of the stress error a wall corrects per step
+  double servo_gain = 0.2;                // fraction of the stress error a wall corrects per step
   double servo_max_strain_rate = 2.0;     // 1/s: fastest wall strain rate of the servo
   double servo_tolerance = 0.02;          // relative; consolidation ends within it, shear asserts it
   double gravity = 0;                     // m/s^2 along -z, on from consolidation
@@ -69,7 +69,7 @@ struct TriaxialConfig {
   double prep_friction = -1;              // friction of the compact phase; < 0 = particle_particle.friction
   double initial_scale = 0.72;            // radii of the random fill / final radii
   double expansion_time = 0.04;           // s of the expand phase
-  double compact_strain_rate = 1.0;       // 1/s: fastest radius growth rate of the compact phase
+  double compact_strain_rate = 0.5;       // 1/s: fastest radius growth rate of the compact phase
   double equilibrium_ke_ratio = 1e-6;     // a servo phase ends when the mean kinetic energy per
                                           // particle / (sigma3 x mean particle volume) is below this
   double min_phase_time = 0.01;           // s each servo phase lasts at least
@@ -137,7 +137,8 @@ struct TriaxialResult {
   std::vector<TriaxialPoint> curve;
   double peak_deviatoric_stress = 0, axial_strain_at_peak = 0, residual_deviatoric_stress = 0;
   double axial_strain_rate = 0, inertial_number = 0;
-  double porosity_target = 0, porosity_consolidated = 0;
+  double porosity_target = 0, porosity_consolidated = 0;  // of the cell (solid volume / cell volume)
+  double porosity_core = 0;  // of the core one largest diameter away from the boundaries
   double height0 = 0, diameter0 = 0;       // sample at the start of shearing (m)
   double servo_error_mean = 0, servo_error_max = 0, servo_error_rms = 0;  // |relative|, over the curve
   double prep_friction = 0;

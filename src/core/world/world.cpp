@@ -315,6 +315,86 @@ std::size_t World::pair_rows(const Law& law, long lo, long hi, int tid) {
   return touching;
 }
 
+namespace {
+// Where a batch's results go: pair history and flags, forces/torques/counts of the own rows and
+// the thread's buffer for the partners outside them. Passed by value so that the scatter loop
+// keeps everything in registers.
+struct BatchSink {
+  double* hist;
+  std::uint8_t* act;
+  std::size_t stride;
+  int lt, lr;
+  bool rolling;
+  double* F;  // xyz per particle
+  double* M;
+  int* C;
+  double* BF;  // buffer, xyz per particle of [blo, ...)
+  double* BM;
+  int* BC;
+  std::size_t lo, span, blo;
+};
+
+// Scatters an evaluated batch, in gathering order. Returns the number of touching pairs.
+std::size_t scatter_batch(const HertzMindlinBatch& b, const std::uint32_t* bi, const std::uint32_t* bj,
+                          const std::uint32_t* bk, int nb, const BatchSink s) {
+  std::size_t touching = 0;
+  double* const hist = s.hist;
+  std::uint8_t* const act = s.act;
+  const std::size_t stride = s.stride;
+  const int lt = s.lt, lr = s.lr;
+  for (int l = 0; l < nb; ++l) {
+    const std::size_t i = bi[l], j = bj[l], k = bk[l];
+    double* h = hist + k * stride;
+    if (b.touch[l] == 0) {  // not touching after all (rounding at the rim): as a separated pair
+      if (act[k]) {
+        std::fill_n(h, stride, 0.0);
+        act[k] = 0;
+      }
+      continue;
+    }
+    const double fx = b.fx[l], fy = b.fy[l], fz = b.fz[l];
+    h[lt] = b.htx[l];
+    h[lt + 1] = b.hty[l];
+    h[lt + 2] = b.htz[l];
+    if (s.rolling) {
+      h[lr] = b.hrx[l];
+      h[lr + 1] = b.hry[l];
+      h[lr + 2] = b.hrz[l];
+    }
+    act[k] = 1;
+    double* fi = s.F + 3 * i;
+    double* ti = s.M + 3 * i;
+    fi[0] += fx;
+    fi[1] += fy;
+    fi[2] += fz;
+    ti[0] += b.tix[l];
+    ti[1] += b.tiy[l];
+    ti[2] += b.tiz[l];
+    ++s.C[i];
+    double *fj, *tj;
+    int* cj;
+    if (j - s.lo < s.span) {
+      fj = s.F + 3 * j;
+      tj = s.M + 3 * j;
+      cj = s.C + j;
+    } else {
+      fj = s.BF + 3 * (j - s.blo);
+      tj = s.BM + 3 * (j - s.blo);
+      cj = s.BC + (j - s.blo);
+    }
+    fj[0] -= fx;
+    fj[1] -= fy;
+    fj[2] -= fz;
+    tj[0] += b.tjx[l];
+    tj[1] += b.tjy[l];
+    tj[2] += b.tjz[l];
+    ++*cj;
+    ++touching;
+  }
+  return touching;
+}
+}  // namespace
+
 // The Hertz-Mindlin fast path for one material, evaluated in SIMD batches: the rows are screened
 // pair by pair, touching candidates are gathered into a HertzMindlinBatch, and each full batch is
 // evaluated at once (hertz_mindlin_batch) and scattered into forces, torques and history in the
@@ -322,77 +402,35 @@ std::size_t World::pair_rows(const Law& law, long lo, long hi, int tid) {
 template <bool Rolling>
 std::size_t World::pair_rows_batched(long lo, long hi, int tid) {
   constexpr int kCap = HertzMindlinBatch::kCapacity;
-  const std::uint32_t* off = nlist_.offsets().data();
-  double* hist = nlist_.history_data();
-  std::uint8_t* act = nlist_.active_data();
+  static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 must be three packed doubles");
+  const std::uint32_t* const off = nlist_.offsets().data();
+  double* const hist = nlist_.history_data();
+  std::uint8_t* const act = nlist_.active_data();
   const std::size_t stride = std::size_t(nlist_.stride());
   const int lt = model_.layout().tangential, lr = model_.layout().rolling;
-  const PosRad* pos = pos_.data();
-  const Kin* kin = kin_.data();
-  Vec3* F = p_.f.data();
-  Vec3* M = p_.t.data();
-  int* C = p_.contacts.data();
+  const PosRad* const pos = pos_.data();
+  const Kin* const kin = kin_.data();
   ThreadBuffer& tb = tbuf_[tid];
-  const std::size_t span = std::size_t(hi - lo);
   const HertzMindlinCoeffs c = fast_coeffs_[0];
   const bool rolling = Rolling && c.mur > 0;
   const double dt = dt_;
-  static thread_local HertzMindlinBatch b;
+  const BatchSink sink{hist, act, stride, lt, lr, rolling, p_.f.data()->data(), p_.t.data()->data(),
+                       p_.contacts.data(), tb.f.empty() ? nullptr : tb.f.data()->data(),
+                       tb.t.empty() ? nullptr : tb.t.data()->data(), tb.c.data(), std::size_t(lo),
+                       std::size_t(hi - lo), std::size_t(tb.lo)};
+  static thread_local HertzMindlinBatch batch;
+  HertzMindlinBatch& b = batch;
   std::uint32_t bi[kCap], bj[kCap], bk[kCap];
   int nb = 0;
   std::size_t touching = 0;
-  auto flush = [&]() {
-    hertz_mindlin_batch<Rolling>(c, b, nb, dt);
-    for (int l = 0; l < nb; ++l) {
-      const std::size_t i = bi[l], j = bj[l], k = bk[l];
-      double* h = hist + k * stride;
-      if (b.touch[l] == 0) {  // not touching after all (rounding at the rim): as a separated pair
-        if (act[k]) {
-          std::fill_n(h, stride, 0.0);
-          act[k] = 0;
-        }
-        continue;
-      }
-      h[lt] = b.htx[l];
-      h[lt + 1] = b.hty[l];
-      h[lt + 2] = b.htz[l];
-      if (rolling) {
-        h[lr] = b.hrx[l];
-        h[lr + 1] = b.hry[l];
-        h[lr + 2] = b.hrz[l];
-      }
-      act[k] = 1;
-      Vec3& fi = F[i];
-      Vec3& ti = M[i];
-      fi[0] += b.fx[l];
-      fi[1] += b.fy[l];
-      fi[2] += b.fz[l];
-      ti[0] += b.tix[l];
-      ti[1] += b.tiy[l];
-      ti[2] += b.tiz[l];
-      ++C[i];
-      const bool own = j - std::size_t(lo) < span;
-      Vec3& fj = own ? F[j] : tb.f[j - std::size_t(tb.lo)];
-      Vec3& tj = own ? M[j] : tb.t[j - std::size_t(tb.lo)];
-      fj[0] -= b.fx[l];
-      fj[1] -= b.fy[l];
-      fj[2] -= b.fz[l];
-      tj[0] += b.tjx[l];
-      tj[1] += b.tjy[l];
-      tj[2] += b.tjz[l];
-      ++(own ? C[j] : tb.c[j - std::size_t(tb.lo)]);
-      ++touching;
-    }
-    nb = 0;
-  };
-  const NeighborList::InnerPair* inner = nlist_.inner_pairs();
-  const std::uint32_t* count = nlist_.inner_counts();
+  const NeighborList::InnerPair* const inner = nlist_.inner_pairs();
+  const std::uint32_t* const count = nlist_.inner_counts();
   for (long li = lo; li < hi; ++li) {
     const std::size_t i = std::size_t(li);
     const PosRad pi = pos[i];
     const Kin& ki = kin[i];
     const NeighborList::InnerPair* e = inner + off[i];
-    const NeighborList::InnerPair* eend = e + count[i];
+    const NeighborList::InnerPair* const eend = e + count[i];
     for (; e != eend; ++e) {
       const std::size_t k = e->k, j = e->j;
       const PosRad& pj = pos[j];
@@ -436,10 +474,17 @@ std::size_t World::pair_rows_batched(long lo, long hi, int tid) {
       bi[nb] = std::uint32_t(i);
       bj[nb] = std::uint32_t(j);
       bk[nb] = std::uint32_t(k);
-      if (++nb == kCap) flush();
+      if (++nb == kCap) {
+        hertz_mindlin_batch<Rolling>(c, b, nb, dt);
+        touching += scatter_batch(b, bi, bj, bk, nb, sink);
+        nb = 0;
+      }
     }
   }
-  if (nb) flush();
+  if (nb) {
+    hertz_mindlin_batch<Rolling>(c, b, nb, dt);
+    touching += scatter_batch(b, bi, bj, bk, nb, sink);
+  }
   return touching;
 }
 
@@ -460,13 +505,23 @@ void World::wall_forces_range(long lo, long hi, int tid, const WallPlaneScreen* 
     const double d = (x.x() - ps.px) * ps.nx + (x.y() - ps.py) * ps.ny + (x.z() - ps.pz) * ps.nz;
     return d - r >= gap_ || d < -r;
   };
+  // The enabled walls, when all are planes, screened together (else every particle goes through).
+  WallPlaneScreen scr[4];
+  int nscr = 0;
+  bool screenable = true;
+  for (std::size_t k = 0; k < nw; ++k) {
+    if (!walls_[k]->enabled) continue;
+    if (!planes[k].plane || nscr == 4) screenable = false;
+    else scr[nscr++] = planes[k];
+  }
   for (long li = lo; li < hi; ++li) {
     const std::size_t i = std::size_t(li);
     auto& hist = wall_hist_[i];
-    if (hist.empty()) {  // no history to carry or drop: skip the particle if no wall can reach it
+    if (screenable && hist.empty()) {  // nothing to carry or drop: skip it if no wall can reach it
+      const Vec3& x = p_.x[i];
+      const double r = p_.radius[i];
       bool reach = false;
-      for (std::size_t k = 0; k < nw && !reach; ++k)
-        reach = walls_[k]->enabled && (!planes[k].plane || !beyond(planes[k], p_.x[i], p_.radius[i]));
+      for (int k = 0; k < nscr; ++k) reach |= !beyond(scr[k], x, r);
       if (!reach) continue;
     }
     const Vec3 xi = p_.x[i];
@@ -686,28 +741,40 @@ void World::step() {
   int moved = 0, moved_inner = 0;
 #pragma omp parallel for num_threads(settings_.threads) schedule(static) reduction(| : moved, moved_inner)
   for (long i = 0; i < n; ++i) {
-    const double hm = h / p_.mass[i], hi = h / p_.inertia[i];
-    Vec3 v = p_.v[i], w = p_.w[i];
-    if (p_.body[i] < 0) {  // first half kick and drift
-      v += hm * p_.f[i];
-      w += hi * p_.t[i];
-      p_.v[i] = v;
-      p_.w[i] = w;
-      p_.x[i] += dt * v;
-    }
-    // velocities predicted at the end of the step, for the dashpots
-    const Vec3 vp = v + hm * p_.f[i], wp = w + hi * p_.t[i];
+    const double m = p_.mass[i], hm = h / m, hi = h / p_.inertia[i];
+    const double* f = p_.f[i].data();
+    const double* t = p_.t[i].data();
+    double* v = p_.v[i].data();
+    double* w = p_.w[i].data();
+    double* x = p_.x[i].data();
     Kin& k = kin_[i];
+    const bool free = p_.body[i] < 0;
     for (int c = 0; c < 3; ++c) {
-      k.v[c] = vp[c];
-      k.w[c] = wp[c];
+      double vc = v[c], wc = w[c];
+      if (free) {  // first half kick and drift
+        vc += hm * f[c];
+        wc += hi * t[c];
+        v[c] = vc;
+        w[c] = wc;
+        x[c] += dt * vc;
+      }
+      // velocities predicted at the end of the step, for the dashpots
+      k.v[c] = vc + hm * f[c];
+      k.w[c] = wc + hi * t[c];
     }
-    k.m = p_.mass[i];
-    k.pad = 0;
-    const Vec3& x = p_.x[i];
-    pos_[i] = {x.x(), x.y(), x.z(), p_.radius[i]};
-    if (screen && (x - xb[i]).squaredNorm() > lim2) moved = 1;
-    if (screen_inner && (x - xin[i]).squaredNorm() > lim2_inner) moved_inner = 1;
+    k.m = m;
+    const double x0 = x[0], x1 = x[1], x2 = x[2];
+    pos_[i] = {x0, x1, x2, p_.radius[i]};
+    if (screen) {
+      const double* b = xb[i].data();
+      const double a0 = x0 - b[0], a1 = x1 - b[1], a2 = x2 - b[2];
+      if (a0 * a0 + a1 * a1 + a2 * a2 > lim2) moved = 1;
+    }
+    if (screen_inner) {
+      const double* b = xin[i].data();
+      const double a0 = x0 - b[0], a1 = x1 - b[1], a2 = x2 - b[2];
+      if (a0 * a0 + a1 * a1 + a2 * a2 > lim2_inner) moved_inner = 1;
+    }
   }
   if (bodies_) {
     bodies_->first_half(p_, dt);
