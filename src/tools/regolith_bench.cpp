@@ -361,10 +361,11 @@ int run(const Args& a) {
   double touching = 0, pairs = 0;
   const double c0 = cpu_seconds();
   const auto t0 = std::chrono::steady_clock::now();
+  const World& cw = w;  // read through const: a non-const accessor would drop the fused pass
   for (int k = 0; k < a.steps; ++k) {
     w.step();
-    touching += double(w.touching_pairs());
-    pairs += double(w.neighbors().pairs());
+    touching += double(cw.touching_pairs());
+    pairs += double(cw.neighbors().pairs());
   }
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const double cpu = cpu_seconds() - c0;
@@ -386,7 +387,9 @@ int run(const Args& a) {
               (unsigned long long)w.neighbors().inner_builds());
   std::printf("peak_memory_bytes_per_particle %.1f (VmHWM %.1f MB minus baseline %.1f MB, / N)\n", peak / double(n),
               vm_hwm_bytes() / 1e6, base / 1e6);
-  std::printf("kinetic_energy_end %.6e reorders %llu\n", w.kinetic_energy(), (unsigned long long)w.reorders());
+  std::printf("kinetic_energy_end %.6e reorders %llu fused_steps %llu prediction_misses %llu pair_window %ld\n", w.kinetic_energy(),
+              (unsigned long long)w.reorders(), (unsigned long long)w.fused_steps(),
+              (unsigned long long)w.prediction_misses(), w.pair_window());
   // CPU time of the window against wall x threads: well below 1 means the machine was busy
   // with other work (or the threads waited on each other).
   std::printf("cpu_s_window %.3f cpu_utilisation %.2f\n", cpu, cpu / (s * a.threads));

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <map>
 #include <random>
+#include <utility>
 
 #include "contact/kernel.hpp"
 #include "world/world.hpp"
@@ -310,6 +311,62 @@ TEST(EngineMachinery, ThreadCountsAgreeToRounding) {
   for (std::size_t i = 0; i < at.size(); ++i)
     worst = std::max(worst, (a.particles().x[i] - b.particles().x[at[a.particles().id[i]]]).norm());
   EXPECT_LT(worst, 1e-12);
+}
+
+// The fused pass of World::step (drift, pairs and kick in one sweep) must give the bits of the
+// separate loops, at one and two threads (two: zones at the thread boundary, buffer reduction).
+TEST(EngineMachinery, FusedPassGivesTheSameBits) {
+  for (int threads : {1, 2}) {
+    World a, b;
+    build_heap(a, threads, true);
+    build_heap(b, threads, true);
+    b.settings().fused_pass = false;
+    for (int k = 0; k < 30; ++k) {
+      a.run(10);
+      b.run(10);
+      ASSERT_EQ(a.walls()[0]->force, b.walls()[0]->force) << "threads " << threads << " step " << a.steps();
+    }
+    EXPECT_GT(a.fused_steps(), 150u) << "threads " << threads;
+    EXPECT_EQ(b.fused_steps(), 0u);
+    EXPECT_EQ(a.prediction_misses(), 0u);
+    EXPECT_GT(a.reorders(), 0u);
+    EXPECT_EQ(a.reorders(), b.reorders());
+    EXPECT_EQ(a.touching_pairs(), b.touching_pairs());
+    const Particles& pa = std::as_const(a).particles();
+    const Particles& pb = std::as_const(b).particles();
+    for (std::size_t i = 0; i < pa.size(); ++i) {
+      ASSERT_EQ(pa.id[i], pb.id[i]);
+      ASSERT_EQ(pa.x[i], pb.x[i]) << "threads " << threads;
+      ASSERT_EQ(pa.v[i], pb.v[i]) << "threads " << threads;
+      ASSERT_EQ(pa.w[i], pb.w[i]) << "threads " << threads;
+      ASSERT_EQ(pa.f[i], pb.f[i]) << "threads " << threads;
+    }
+  }
+}
+
+// A particle moved through a reference held across steps is not seen by the prediction: the
+// fused drift notices it past the rebuild distance, counts a miss and the next step rebuilds.
+// The same move through a fresh particles() call is seen before the step (no miss).
+TEST(EngineMachinery, EditsBehindTheWorldsBackAreCaught) {
+  for (bool held : {true, false}) {
+    World w;
+    build_heap(w, 1, true);
+    w.run(20);
+    Particles& p = w.particles();
+    w.run(3);  // predictions are valid again
+    const auto builds = std::as_const(w).neighbors().builds();
+    // the top sphere, lifted by a whole skin: past the rebuild distance (skin / 2)
+    std::size_t top = 0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (p.x[i].z() > p.x[top].z()) top = i;
+    const double skin = std::as_const(w).neighbors().skin();
+    if (held) p.x[top].z() += skin;
+    else w.particles().x[top].z() += skin;
+    w.step();
+    w.step();
+    EXPECT_EQ(w.prediction_misses(), held ? 1u : 0u);
+    EXPECT_GT(std::as_const(w).neighbors().builds(), builds);
+  }
 }
 
 }  // namespace

@@ -18,6 +18,7 @@ int World::add_sphere(const Vec3& x, double radius, int material, const Vec3& v)
     throw std::invalid_argument("particle.radius: must be a positive number");
   if (material < 0 || material >= materials_.size())
     throw std::invalid_argument("particle.material: no material with index " + std::to_string(material));
+  predicted_ = false;
   const int i = p_.add(x, radius, materials_.material(material).density, material, v);
   wall_hist_.emplace_back();
   if (need_k_lin_) k_self_.push_back(materials_.material(material).youngs_modulus * 2 * radius);
@@ -59,6 +60,7 @@ double World::critical_time_step() const {
 }
 
 void World::initialise() {
+  predicted_ = false;
   materials_.validate();
   model_ = ContactModel(spec_);
   model_.prepare(materials_);
@@ -229,19 +231,23 @@ void World::prepare_partition() {
     row_bounds_[t] = lo;
   }
   tbuf_.resize(T);
+  long window = 0;
 #pragma omp parallel num_threads(T)
   {
     const int tid = omp_get_thread_num();
     const long lo = row_bounds_[tid], hi = row_bounds_[tid + 1];
-    long a = n, b = -1;
-    if (T > 1)
-      for (std::uint32_t k = off[lo]; k < off[hi]; ++k) {
+    long a = n, b = -1, reach = 0;
+    for (long i = lo; i < hi; ++i)
+      for (std::uint32_t k = off[i]; k < off[i + 1]; ++k) {
         const long j = long(part[k]);
-        if (j < lo || j >= hi) {
+        reach = std::max(reach, j > i ? j - i : i - j);
+        if (T > 1 && (j < lo || j >= hi)) {
           a = std::min(a, j);
           b = std::max(b, j);
         }
       }
+#pragma omp critical(regolith_window)
+    window = std::max(window, reach);
     ThreadBuffer& tb = tbuf_[tid];
     tb.lo = b >= a ? a : 0;
     tb.hi = b >= a ? b + 1 : 0;
@@ -249,11 +255,12 @@ void World::prepare_partition() {
     tb.t.resize(std::size_t(tb.hi - tb.lo));
     tb.c.resize(std::size_t(tb.hi - tb.lo));
   }
+  window_ = window;
   partition_builds_ = nlist_.builds();
 }
 
 template <class Law>
-std::size_t World::pair_rows(const Law& law, long lo, long hi, int tid) {
+std::size_t World::pair_rows(const Law& law, long lo, long hi, long own_lo, long own_hi, int tid) {
   const std::uint32_t* off = nlist_.offsets().data();
   double* hist = nlist_.history_data();
   std::uint8_t* act = nlist_.active_data();
@@ -264,7 +271,7 @@ std::size_t World::pair_rows(const Law& law, long lo, long hi, int tid) {
   Vec3* M = p_.t.data();
   int* C = p_.contacts.data();
   ThreadBuffer& tb = tbuf_[tid];
-  const std::size_t span = std::size_t(hi - lo);
+  const std::size_t span = std::size_t(own_hi - own_lo);
   std::size_t touching = 0;
   PairOut o;
   const NeighborList::InnerPair* inner = nlist_.inner_pairs();
@@ -297,7 +304,7 @@ std::size_t World::pair_rows(const Law& law, long lo, long hi, int tid) {
         ti[c] += o.ti[c];
       }
       ci += o.touch;
-      if (j - std::size_t(lo) < span) {
+      if (j - std::size_t(own_lo) < span) {
         sub3(F[j], o.f);
         add3(M[j], o.tj);
         C[j] += o.touch;
@@ -405,7 +412,7 @@ __attribute__((noinline)) std::size_t evaluate_batch(const HertzMindlinCoeffs& c
 // evaluated at once (hertz_mindlin_batch) and scattered into forces, torques and history in the
 // order it was gathered.
 template <bool Rolling>
-std::size_t World::pair_rows_batched(long lo, long hi, int tid) {
+std::size_t World::pair_rows_batched(long lo, long hi, long own_lo, long own_hi, int tid) {
   constexpr int kCap = HertzMindlinBatch::kCapacity;
   static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 must be three packed doubles");
   const std::uint32_t* const off = nlist_.offsets().data();
@@ -421,8 +428,8 @@ std::size_t World::pair_rows_batched(long lo, long hi, int tid) {
   const double dt = dt_;
   const BatchSink sink{hist, act, stride, lt, lr, rolling, p_.f.data()->data(), p_.t.data()->data(),
                        p_.contacts.data(), tb.f.empty() ? nullptr : tb.f.data()->data(),
-                       tb.t.empty() ? nullptr : tb.t.data()->data(), tb.c.data(), std::size_t(lo),
-                       std::size_t(hi - lo), std::size_t(tb.lo)};
+                       tb.t.empty() ? nullptr : tb.t.data()->data(), tb.c.data(), std::size_t(own_lo),
+                       std::size_t(own_hi - own_lo), std::size_t(tb.lo)};
   static thread_local HertzMindlinBatch batch;
   HertzMindlinBatch& b = batch;
   std::uint32_t bi[kCap], bj[kCap], bk[kCap];
@@ -568,7 +575,107 @@ void World::wall_forces_range(long lo, long hi, int tid, const WallPlaneScreen* 
   }
 }
 
-void World::compute_forces(bool kick) {
+// First half kick and drift of velocity Verlet (free spheres), the packed copies of the pair loop,
+// the loads reset to gravity (preset) and the rebuild screens of the neighbour list. The update
+// is written with explicit fma so that kick_rows' prediction of it is exact to the bit.
+inline void World::drift_rows(long lo, long hi, bool preset, int& moved, int& moved_inner) {
+  const double dt = dt_, h = 0.5 * dt_;
+  const long n = long(p_.size());
+  const std::vector<Vec3>& xb = nlist_.build_positions();
+  const bool screen = !bodies_ && long(xb.size()) == n && nlist_.offsets().size() == std::size_t(n) + 1;
+  const double lim2 = nlist_.rebuild_distance2();
+  const std::vector<Vec3>& xin = nlist_.inner_positions();
+  const bool screen_inner = nlist_.inner_valid() && long(xin.size()) == n;
+  const double lim2_inner = nlist_.inner_rebuild_distance2();
+  const Vec3 g = settings_.gravity;
+  for (long i = lo; i < hi; ++i) {
+    const double m = p_.mass[i], hm = h / m, hi_ = h / p_.inertia[i];
+    const double* f = p_.f[i].data();
+    const double* t = p_.t[i].data();
+    double* v = p_.v[i].data();
+    double* w = p_.w[i].data();
+    double* x = p_.x[i].data();
+    Kin& k = kin_[i];
+    const bool free = p_.body[i] < 0;
+    for (int c = 0; c < 3; ++c) {
+      double vc = v[c], wc = w[c];
+      if (free) {
+        vc = std::fma(hm, f[c], vc);
+        wc += hi_ * t[c];
+        v[c] = vc;
+        w[c] = wc;
+        x[c] = std::fma(dt, vc, x[c]);
+      }
+      // velocities predicted at the end of the step, for the dashpots
+      k.v[c] = vc + hm * f[c];
+      k.w[c] = wc + hi_ * t[c];
+    }
+    k.m = m;
+    if (preset) {  // the loads of the step start from gravity (compute_forces adds the contacts)
+      double* fw = p_.f[i].data();
+      double* tw = p_.t[i].data();
+      fw[0] = free ? m * g[0] : 0.0;
+      fw[1] = free ? m * g[1] : 0.0;
+      fw[2] = free ? m * g[2] : 0.0;
+      tw[0] = tw[1] = tw[2] = 0.0;
+      p_.contacts[i] = 0;
+    }
+    const double x0 = x[0], x1 = x[1], x2 = x[2];
+    pos_[i] = {x0, x1, x2, p_.radius[i]};
+    if (screen) {
+      const double* b = xb[i].data();
+      const double a0 = x0 - b[0], a1 = x1 - b[1], a2 = x2 - b[2];
+      if (a0 * a0 + a1 * a1 + a2 * a2 > lim2) moved = 1;
+    }
+    if (screen_inner) {
+      const double* b = xin[i].data();
+      const double a0 = x0 - b[0], a1 = x1 - b[1], a2 = x2 - b[2];
+      if (a0 * a0 + a1 * a1 + a2 * a2 > lim2_inner) moved_inner = 1;
+    }
+  }
+}
+
+inline void World::kick_rows(long lo, long hi, bool predict, int& flagged, int& next_build, int& next_inner) {
+  const double dt = dt_, h = 0.5 * dt_, dt2 = dt_ * dt_, lim = settings_.max_step_travel, lim2 = 0.98 * lim * lim;
+  const std::vector<Vec3>& xb = nlist_.build_positions();
+  const std::vector<Vec3>& xin = nlist_.inner_positions();
+  const double lb2 = nlist_.rebuild_distance2(), li2 = nlist_.inner_rebuild_distance2();
+  for (long i = lo; i < hi; ++i) {
+    if (p_.body[i] >= 0) continue;
+    Vec3& v = p_.v[i];
+    v += (h / p_.mass[i]) * p_.f[i];
+    p_.w[i] += (h / p_.inertia[i]) * p_.t[i];
+    const double r = p_.radius[i];
+    if (!(v.squaredNorm() * dt2 <= lim2 * r * r) || !std::isfinite(p_.x[i].sum())) flagged = 1;
+    if (predict) {  // where the next drift_rows will put the particle, to the bit
+      const double hm = h / p_.mass[i];
+      const double* f = p_.f[i].data();
+      const double* x = p_.x[i].data();
+      double y[3];
+      for (int c = 0; c < 3; ++c) y[c] = std::fma(dt, std::fma(hm, f[c], v[c]), x[c]);
+      const double* b = xb[i].data();
+      const double* q = xin[i].data();
+      const double a0 = y[0] - b[0], a1 = y[1] - b[1], a2 = y[2] - b[2];
+      const double c0 = y[0] - q[0], c1 = y[1] - q[1], c2 = y[2] - q[2];
+      if (a0 * a0 + a1 * a1 + a2 * a2 > lb2) next_build = 1;
+      if (c0 * c0 + c1 * c1 + c2 * c2 > li2) next_inner = 1;
+    }
+  }
+}
+
+// One force evaluation over the thread partition. Each thread sums the pairs of its rows, then
+// (T > 1) the other threads' contributions to its particles, then the walls, then kicks.
+//
+// The fused pass (fused = true, from step()) also drifts: each thread sweeps its rows in blocks,
+// drifting ahead of the block by the list's window (the largest |j - i| of a pair), evaluating
+// the block's pairs, and kicking (walls first) the particles that lie a window behind it, whose
+// every pair is done. Each particle is thus drifted, paired and kicked while its data is still
+// in cache, instead of three sweeps over all arrays. The particles within a window of a thread
+// boundary (zones) receive pairs from the neighbouring thread: they are drifted before a barrier
+// and kicked after the buffers are reduced. Per particle the operations and their order are
+// those of the unfused pass (which visits the walls of a thread's interior before its zones for
+// that reason), so the two give the same bits and either may be taken at any step.
+void World::compute_forces(bool kick, bool fused) {
   const int T = settings_.threads;
   const long n = long(p_.size());
   if (long(pos_.size()) != n || long(kin_.size()) != n) refresh_packed();
@@ -600,16 +707,41 @@ void World::compute_forces(bool kick) {
   const int lt = cm.layout().tangential, lr = cm.layout().rolling;
   const bool rolling = cm.rolling == RollingModel::Epsd2;
   const Vec3 grav = settings_.gravity;
-  const double h = 0.5 * dt_;
-  const double dt2 = dt_ * dt_, lim = settings_.max_step_travel, lim2 = 0.98 * lim * lim;
+  // the rebuild screens of the next drift can be predicted when nothing moves particles between
+  // the kick and the next drift (no clumps) and both lists exist
+  const bool predict = kick && !bodies_ && hooks_.empty() && nlist_.build_positions().size() == std::size_t(n) &&
+                       nlist_.inner_positions().size() == std::size_t(n);
+  const long W = window_;
   std::size_t touching = 0;
-  int flagged = 0;
-  const bool preset = forces_preset_;
+  int flagged = 0, next_build = 0, next_inner = 0, moved = 0, moved_inner = 0;
+  const bool preset = forces_preset_ || fused;
   forces_preset_ = false;
-#pragma omp parallel num_threads(T) reduction(+ : touching) reduction(| : flagged)
+#pragma omp parallel num_threads(T) reduction(+ : touching) \
+    reduction(| : flagged, next_build, next_inner, moved, moved_inner)
   {
     const int tid = omp_get_thread_num();
     const long lo = row_bounds_[tid], hi = row_bounds_[tid + 1];
+    // zones: [lo, zl) and [zh, hi) may receive pairs of other threads; [zl, zh) is the interior
+    const long zl = T > 1 ? std::min(lo + W, hi) : lo;
+    const long zh = T > 1 ? std::max(hi - W, zl) : hi;
+    auto pairs = [&](long a, long b) {
+      if (a >= b) return;
+      if (fast) {
+        const HertzMindlinCoeffs* co = fast_coeffs_.data();
+        const int* mat = p_.material.data();
+        if (rolling && one_mat) touching += pair_rows_batched<true>(a, b, lo, hi, tid);
+        else if (rolling) touching += pair_rows(HertzMindlinLaw<true, false>{co, nmat, mat, dt_, lt, lr}, a, b, lo, hi, tid);
+        else if (one_mat) touching += pair_rows_batched<false>(a, b, lo, hi, tid);
+        else touching += pair_rows(HertzMindlinLaw<false, false>{co, nmat, mat, dt_, lt, lr}, a, b, lo, hi, tid);
+      } else {
+        touching += pair_rows(generic, a, b, lo, hi, tid);
+      }
+    };
+    auto finish = [&](long a, long b) {  // walls, then the second half kick
+      if (a >= b) return;
+      wall_forces_range(a, b, tid, planes.data());
+      if (kick) kick_rows(a, b, predict, flagged, next_build, next_inner);
+    };
     if (!preset)  // (step() already did this in its first loop when it could)
       for (long i = lo; i < hi; ++i) {
         p_.f[i] = p_.body[i] < 0 ? Vec3(p_.mass[i] * grav) : Vec3::Zero();
@@ -620,15 +752,31 @@ void World::compute_forces(bool kick) {
     std::fill(tb.f.begin(), tb.f.end(), Vec3::Zero());
     std::fill(tb.t.begin(), tb.t.end(), Vec3::Zero());
     std::fill(tb.c.begin(), tb.c.end(), 0);
-    if (fast) {
-      const HertzMindlinCoeffs* co = fast_coeffs_.data();
-      const int* mat = p_.material.data();
-      if (rolling && one_mat) touching += pair_rows_batched<true>(lo, hi, tid);
-      else if (rolling) touching += pair_rows(HertzMindlinLaw<true, false>{co, nmat, mat, dt_, lt, lr}, lo, hi, tid);
-      else if (one_mat) touching += pair_rows_batched<false>(lo, hi, tid);
-      else touching += pair_rows(HertzMindlinLaw<false, false>{co, nmat, mat, dt_, lt, lr}, lo, hi, tid);
+    if (!fused) {
+      pairs(lo, hi);
     } else {
-      touching += pair_rows(generic, lo, hi, tid);
+      if (T > 1) {
+        drift_rows(lo, zl, true, moved, moved_inner);
+        drift_rows(zh, hi, true, moved, moved_inner);
+#pragma omp barrier
+      }
+      constexpr long kBlock = 256;
+      long drifted = zl, kicked = zl;  // next particle to drift / to finish, in [zl, zh)
+      for (long b0 = lo; b0 < hi; b0 += kBlock) {
+        const long b1 = std::min(b0 + kBlock, hi);
+        const long d = std::min(b1 + W, zh);
+        if (d > drifted) {
+          drift_rows(drifted, d, true, moved, moved_inner);
+          drifted = d;
+        }
+        pairs(b0, b1);
+        const long k = std::min(b1 - W, zh);
+        if (k > kicked) {
+          finish(kicked, k);
+          kicked = k;
+        }
+      }
+      finish(kicked, zh);
     }
     if (T > 1) {
 #pragma omp barrier
@@ -644,17 +792,9 @@ void World::compute_forces(bool kick) {
         }
       }
     }
-    wall_forces_range(lo, hi, tid, planes.data());
-    if (kick) {  // second half kick of velocity Verlet, and a cheap screen for instability
-      for (long i = lo; i < hi; ++i) {
-        if (p_.body[i] >= 0) continue;
-        Vec3& v = p_.v[i];
-        v += (h / p_.mass[i]) * p_.f[i];
-        p_.w[i] += (h / p_.inertia[i]) * p_.t[i];
-        const double r = p_.radius[i];
-        if (!(v.squaredNorm() * dt2 <= lim2 * r * r) || !std::isfinite(p_.x[i].sum())) flagged = 1;
-      }
-    }
+    if (!fused) finish(zl, zh);
+    finish(lo, zl);
+    finish(zh, hi);
   }
   for (int t = 0; t < T; ++t)
     for (std::size_t wi = 0; wi < nw; ++wi) {
@@ -663,6 +803,14 @@ void World::compute_forces(bool kick) {
     }
   touching_ = touching;
   stability_flag_ = flagged;
+  if (fused && moved) {  // a particle passed the rebuild distance unforeseen: rebuild next step
+    ++prediction_misses_;
+    next_build = 1;
+  }
+  if (fused && moved_inner) next_inner = 1;
+  predicted_ = predict;
+  next_build_ = next_build;
+  next_inner_ = next_inner;
 }
 
 // Counting sort of the particles by cell of the neighbour grid, slowest along the longest extent
@@ -729,75 +877,46 @@ void World::sort_particles() {
   ++reorders_;
 }
 
+// One velocity-Verlet step. When the last step's kick predicted that this drift crosses neither
+// rebuild distance (and nothing was changed through the world since), the drift is swept along
+// with the forces and the kick in one fused pass (compute_forces); otherwise the drift runs as
+// its own loop, then the lists are rebuilt as needed, then the forces. Both give the same bits.
 void World::step() {
   if (!initialised_) throw std::logic_error("World::step before initialise()");
-  const double dt = dt_, h = 0.5 * dt_;
+  const double dt = dt_;
   const long n = long(p_.size());
+  const bool fuse = settings_.fused_pass && predicted_ && !next_build_ && !next_inner_ && !bodies_ && hooks_.empty() &&
+                    nlist_.inner_valid() && long(pos_.size()) == n && long(kin_.size()) == n &&
+                    nlist_.offsets().size() == std::size_t(n) + 1 &&
+                    nlist_.build_positions().size() == std::size_t(n);
+  predicted_ = false;
+  if (fuse) {
+    for (auto& w : walls_) w->advance(dt);
+    compute_forces(true, true);
+    ++fused_steps_;
+    time_ += dt;
+    ++steps_;
+    if (stability_flag_) check_stability();
+    return;
+  }
   pos_.resize(n);
   kin_.resize(n);
-  const std::vector<Vec3>& xb = nlist_.build_positions();
-  // The displacement screen of the neighbour list rides along (free spheres; clump members
-  // move in first_half, so they are screened after it).
-  const bool screen = !bodies_ && long(xb.size()) == n && nlist_.offsets().size() == std::size_t(n) + 1;
-  const double lim2 = nlist_.rebuild_distance2();
-  const std::vector<Vec3>& xin = nlist_.inner_positions();
-  const bool screen_inner = nlist_.inner_valid() && long(xin.size()) == n;
-  const double lim2_inner = nlist_.inner_rebuild_distance2();
+  const bool screen = !bodies_ && long(nlist_.build_positions().size()) == n &&
+                      nlist_.offsets().size() == std::size_t(n) + 1;
   int moved = 0, moved_inner = 0;
   // Without clumps nothing reads the old loads after this loop, so it resets them (to gravity)
   // here instead of compute_forces doing so in a loop of its own.
   const bool preset = !bodies_;
-  const Vec3 g = settings_.gravity;
+  constexpr long kChunk = 1024;
+  const long chunks = (n + kChunk - 1) / kChunk;
 #pragma omp parallel for num_threads(settings_.threads) schedule(static) reduction(| : moved, moved_inner)
-  for (long i = 0; i < n; ++i) {
-    const double m = p_.mass[i], hm = h / m, hi = h / p_.inertia[i];
-    const double* f = p_.f[i].data();
-    const double* t = p_.t[i].data();
-    double* v = p_.v[i].data();
-    double* w = p_.w[i].data();
-    double* x = p_.x[i].data();
-    Kin& k = kin_[i];
-    const bool free = p_.body[i] < 0;
-    for (int c = 0; c < 3; ++c) {
-      double vc = v[c], wc = w[c];
-      if (free) {  // first half kick and drift
-        vc += hm * f[c];
-        wc += hi * t[c];
-        v[c] = vc;
-        w[c] = wc;
-        x[c] += dt * vc;
-      }
-      // velocities predicted at the end of the step, for the dashpots
-      k.v[c] = vc + hm * f[c];
-      k.w[c] = wc + hi * t[c];
-    }
-    k.m = m;
-    if (preset) {  // the loads of the step start from gravity (compute_forces adds the contacts)
-      const double g0 = g[0], g1 = g[1], g2 = g[2];
-      double* fw = p_.f[i].data();
-      double* tw = p_.t[i].data();
-      fw[0] = free ? m * g0 : 0.0;
-      fw[1] = free ? m * g1 : 0.0;
-      fw[2] = free ? m * g2 : 0.0;
-      tw[0] = tw[1] = tw[2] = 0.0;
-      p_.contacts[i] = 0;
-    }
-    const double x0 = x[0], x1 = x[1], x2 = x[2];
-    pos_[i] = {x0, x1, x2, p_.radius[i]};
-    if (screen) {
-      const double* b = xb[i].data();
-      const double a0 = x0 - b[0], a1 = x1 - b[1], a2 = x2 - b[2];
-      if (a0 * a0 + a1 * a1 + a2 * a2 > lim2) moved = 1;
-    }
-    if (screen_inner) {
-      const double* b = xin[i].data();
-      const double a0 = x0 - b[0], a1 = x1 - b[1], a2 = x2 - b[2];
-      if (a0 * a0 + a1 * a1 + a2 * a2 > lim2_inner) moved_inner = 1;
-    }
-  }
+  for (long c = 0; c < chunks; ++c) drift_rows(c * kChunk, std::min(n, (c + 1) * kChunk), preset, moved, moved_inner);
   if (bodies_) {
     bodies_->first_half(p_, dt);
     moved_inner = 0;
+    const std::vector<Vec3>& xin = nlist_.inner_positions();
+    const bool screen_inner = nlist_.inner_valid() && long(xin.size()) == n;
+    const double lim2_inner = nlist_.inner_rebuild_distance2();
 #pragma omp parallel for num_threads(settings_.threads) schedule(static) reduction(| : moved_inner)
     for (long i = 0; i < n; ++i) {
       pos_[i] = {p_.x[i].x(), p_.x[i].y(), p_.x[i].z(), p_.radius[i]};
@@ -828,17 +947,9 @@ void World::step() {
 // Verlet for free spheres and the same cheap instability screen.
 void World::kick_after_hooks() {
   const long n = long(p_.size());
-  const double h = 0.5 * dt_, dt2 = dt_ * dt_, lim = settings_.max_step_travel, lim2 = 0.98 * lim * lim;
-  int flagged = 0;
+  int flagged = 0, unused_build = 0, unused_inner = 0;
 #pragma omp parallel for num_threads(settings_.threads) schedule(static) reduction(| : flagged)
-  for (long i = 0; i < n; ++i) {
-    if (p_.body[i] >= 0) continue;
-    Vec3& v = p_.v[i];
-    v += (h / p_.mass[i]) * p_.f[i];
-    p_.w[i] += (h / p_.inertia[i]) * p_.t[i];
-    const double r = p_.radius[i];
-    if (!(v.squaredNorm() * dt2 <= lim2 * r * r) || !std::isfinite(p_.x[i].sum())) flagged = 1;
-  }
+  for (long i = 0; i < n; ++i) kick_rows(i, i + 1, false, flagged, unused_build, unused_inner);
   stability_flag_ = flagged;
 }
 
@@ -889,6 +1000,7 @@ std::size_t World::memory_bytes() const {
 }
 
 std::size_t World::remove_particles_if_not(const std::function<bool(std::size_t)>& keep) {
+  predicted_ = false;
   const std::size_t n = p_.size();
   std::vector<long> new_index(n, -1);
   std::size_t out = 0;

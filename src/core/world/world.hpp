@@ -39,6 +39,10 @@ struct WorldSettings {
   // indices) and for worlds of fewer than spatial_sort_min particles.
   bool spatial_sort = true;
   std::size_t spatial_sort_min = 1024;
+  // The fused pass of World::step (drift, forces and kick in one cache-friendly sweep) on the
+  // steps where the last kick predicts no list rebuild. Results are the same bits either way;
+  // off only to measure or test it.
+  bool fused_pass = true;
 };
 
 class World {
@@ -46,11 +50,13 @@ class World {
   World() = default;
   explicit World(const WorldSettings& s) : settings_(s) {}
 
-  WorldSettings& settings() { return settings_; }
+  // Every non-const accessor drops the displacement prediction of the last step (see step()):
+  // whatever the caller changes through it is seen by the next step's rebuild screen.
+  WorldSettings& settings() { return touched(settings_); }
   const WorldSettings& settings() const { return settings_; }
-  MaterialTable& materials() { return materials_; }
+  MaterialTable& materials() { return touched(materials_); }
   const MaterialTable& materials() const { return materials_; }
-  void set_contact_model(const ContactModelSpec& spec) { spec_ = spec; }
+  void set_contact_model(const ContactModelSpec& spec) { touched(spec_) = spec; }
   const ContactModel& contact_model() const { return model_; }
 
   int add_sphere(const Vec3& x, double radius, int material, const Vec3& v = Vec3::Zero());
@@ -59,14 +65,14 @@ class World {
   W& emplace_wall(A&&... a) {
     return static_cast<W&>(add_wall(std::make_unique<W>(std::forward<A>(a)...)));
   }
-  void set_body_dynamics(std::unique_ptr<BodyDynamics> b) { bodies_ = std::move(b); }
-  BodyDynamics* body_dynamics() { return bodies_.get(); }
+  void set_body_dynamics(std::unique_ptr<BodyDynamics> b) { touched(bodies_) = std::move(b); }
+  BodyDynamics* body_dynamics() { return touched(bodies_).get(); }
   const BodyDynamics* body_dynamics() const { return bodies_.get(); }
   // Extra forces (bonds, membranes) evaluated every step after pair and wall forces and before the
   // second half kick, in the order added (world/force_hook.hpp). The world shares ownership.
   void add_force_hook(std::shared_ptr<ForceHook> h) {
     if (!h) throw std::invalid_argument("force hook: null");
-    hooks_.push_back(std::move(h));
+    touched(hooks_).push_back(std::move(h));
   }
   bool remove_force_hook(const ForceHook* h) {
     for (auto it = hooks_.begin(); it != hooks_.end(); ++it)
@@ -81,6 +87,14 @@ class World {
   bool initialised() const { return initialised_; }
   void step();
   void run(std::uint64_t steps) { for (std::uint64_t k = 0; k < steps; ++k) step(); }
+  // Steps taken by the fused pass (drift, forces and kick swept together over the spatially
+  // sorted rows, so that each particle's data is touched while it is in cache), and steps whose
+  // fused drift found a particle past the rebuild distance that the prediction had not seen
+  // (state changed behind the world's back): the list is rebuilt at the next step.
+  std::uint64_t fused_steps() const { return fused_steps_; }
+  std::uint64_t prediction_misses() const { return prediction_misses_; }
+  // Largest |j - i| of a listed pair (i, j): how far in storage order a particle's partners lie.
+  long pair_window() const { return window_; }
 
   // Critical time step of the current particles and materials (Rayleigh time for Hertz, the
   // spring period for linear laws), and the bound above which a user time step is refused.
@@ -90,11 +104,11 @@ class World {
   double time() const { return time_; }
   std::uint64_t steps() const { return steps_; }
 
-  Particles& particles() { return p_; }
+  Particles& particles() { return touched(p_); }
   const Particles& particles() const { return p_; }
   std::vector<std::unique_ptr<Wall>>& walls() { return walls_; }
   const std::vector<std::unique_ptr<Wall>>& walls() const { return walls_; }
-  NeighborList& neighbors() { return nlist_; }
+  NeighborList& neighbors() { return touched(nlist_); }
   const NeighborList& neighbors() const { return nlist_; }
 
   double kinetic_energy() const;           // translational + rotational, bodies included
@@ -111,18 +125,34 @@ class World {
     int wall, feature;
     std::array<double, kMaxHistory> h;
   };
-  std::vector<std::vector<WallContactState>>& wall_history() { return wall_hist_; }
+  std::vector<std::vector<WallContactState>>& wall_history() { return touched(wall_hist_); }
   const std::vector<std::vector<WallContactState>>& wall_history() const { return wall_hist_; }
-  void restore_clock(double time, std::uint64_t steps) { time_ = time; steps_ = steps; }
+  void restore_clock(double time, std::uint64_t steps) {
+    touched(time_) = time;
+    steps_ = steps;
+  }
   // Checkpoint restart (io/checkpoint), after initialise(): installs saved neighbour lists with
   // their contact history and drops the thread partition derived from the lists it replaces.
   void restore_neighbors(const NeighborList::State& s) {
-    nlist_.restore(s);
+    touched(nlist_).restore(s);
     partition_builds_ = ~std::uint64_t(0);
   }
 
  private:
-  void compute_forces(bool kick);
+  template <class T>
+  T& touched(T& member) {
+    predicted_ = false;
+    return member;
+  }
+  // One force evaluation. kick: the second half kick follows in the same pass (and predicts the
+  // next drift's rebuild screen). fused: the drift of this step is swept along too (step()).
+  void compute_forces(bool kick, bool fused = false);
+  // First half kick and drift of free spheres [lo, hi), the packed copies, loads reset to gravity
+  // (preset), and the rebuild screens against the list's build positions.
+  void drift_rows(long lo, long hi, bool preset, int& moved, int& moved_inner);
+  // Second half kick of [lo, hi), the instability screen and, with predict, the rebuild screens
+  // of the next step's drift (computed exactly as drift_rows will).
+  void kick_rows(long lo, long hi, bool predict, int& flagged, int& next_build, int& next_inner);
   void kick_after_hooks();  // second half kick + instability screen, when hooks ran after the forces
   void check_stability() const;
   void refresh_packed();
@@ -133,10 +163,12 @@ class World {
     double px = 0, py = 0, pz = 0, nx = 0, ny = 0, nz = 0;
   };
   void wall_forces_range(long lo, long hi, int tid, const WallPlaneScreen* planes);
+  // Rows [lo, hi) of thread tid, whose own particles are [own_lo, own_hi): partners outside
+  // those go to the thread's buffer.
   template <class Law>
-  std::size_t pair_rows(const Law& law, long lo, long hi, int tid);
+  std::size_t pair_rows(const Law& law, long lo, long hi, long own_lo, long own_hi, int tid);
   template <bool Rolling>
-  std::size_t pair_rows_batched(long lo, long hi, int tid);
+  std::size_t pair_rows_batched(long lo, long hi, long own_lo, long own_hi, int tid);
 
   // Packed per-particle data of the pair loop (refreshed every step from Particles): position
   // and radius in one 32-byte block, predicted velocities and mass in one 64-byte line.
@@ -170,6 +202,7 @@ class World {
   std::vector<PosRad> pos_;
   std::vector<Kin> kin_;
   std::vector<long> row_bounds_;          // thread t owns rows [row_bounds_[t], row_bounds_[t+1])
+  long window_ = 0;                       // largest |j - i| of a listed pair (i, j)
   std::vector<ThreadBuffer> tbuf_;
   std::uint64_t partition_builds_ = ~std::uint64_t(0);
   std::vector<Vec3> wall_f_, wall_t_;     // per thread x wall loads
@@ -178,6 +211,10 @@ class World {
   int stability_flag_ = 0;
   bool forces_preset_ = false;  // step() has set f = m g, t = 0, contacts = 0 for this evaluation
   bool initialised_ = false, need_k_lin_ = false;
+  // The last step's kick predicted the next drift's rebuild screens (valid while predicted_).
+  bool predicted_ = false;
+  int next_build_ = 1, next_inner_ = 1;
+  std::uint64_t fused_steps_ = 0, prediction_misses_ = 0;
   double dt_ = 0, time_ = 0, gap_ = 0;
   std::uint64_t steps_ = 0;
   std::size_t touching_ = 0;
