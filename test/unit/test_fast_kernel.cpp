@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "contact/kernel.hpp"
+#include "neighbor/neighbor_list.hpp"
 #include "world/world.hpp"
 
 using namespace regolith;
@@ -367,6 +368,51 @@ TEST(EngineMachinery, EditsBehindTheWorldsBackAreCaught) {
     EXPECT_EQ(w.prediction_misses(), held ? 1u : 0u);
     EXPECT_GT(std::as_const(w).neighbors().builds(), builds);
   }
+}
+
+// The history pool of the inner list: a contact's history lives in a slot while the pair
+// touches, is forgotten when it separates (a new touch starts from zero), and every reader of
+// the list's history sees the pool's values; a rebuild of the inner list carries them over.
+TEST(EngineMachinery, HistoryPoolKeepsAndForgetsHistory) {
+  Particles p;
+  p.add(Vec3(0, 0, 0), 1e-3, 2500, 0);
+  p.add(Vec3(1.9e-3, 0, 0), 1e-3, 2500, 0);  // overlapping
+  p.add(Vec3(10e-3, 0, 0), 1e-3, 2500, 0);   // far
+  NeighborList nl;
+  nl.configure(0.5e-3, 0, 3, 1);
+  nl.set_inner_margin(0.5e-3);
+  nl.build(p);
+  ASSERT_EQ(nl.pairs(), 1u);
+  nl.build_inner(p);
+  ASSERT_EQ(nl.inner_counts()[0], 1u);
+  nl.mark_pool_dirty();
+  NeighborList::InnerPair& e = nl.inner_pairs()[0];
+  double* h = nl.pool() + std::size_t(nl.touch(e)) * 3;
+  EXPECT_EQ(h[0], 0.0);  // a new contact starts from zero
+  h[0] = 1.5;
+  h[2] = -2.0;
+  const NeighborList& cnl = nl;
+  EXPECT_EQ(cnl.history(0)[0], 1.5);  // readers see the pool
+  EXPECT_EQ(cnl.state().history[2], -2.0);
+  nl.mark_pool_dirty();
+  h = nl.pool() + std::size_t(nl.touch(e)) * 3;
+  EXPECT_EQ(h[0], 1.5);  // the touching pair keeps its history
+  nl.build_inner(p);     // rebuilt: carried over through the list's record
+  NeighborList::InnerPair& e2 = nl.inner_pairs()[0];
+  nl.mark_pool_dirty();
+  h = nl.pool() + std::size_t(nl.touch(e2)) * 3;
+  EXPECT_EQ(h[0], 1.5);
+  EXPECT_EQ(h[2], -2.0);
+  nl.release(e2);  // separated: forgotten
+  EXPECT_EQ(cnl.history(0)[0], 0.0);
+  EXPECT_EQ(cnl.history(0)[2], 0.0);
+  nl.mark_pool_dirty();
+  h = nl.pool() + std::size_t(nl.touch(e2)) * 3;  // touches again: from zero
+  EXPECT_EQ(h[0], 0.0);
+  EXPECT_EQ(h[2], 0.0);
+  h[1] = 4.0;
+  nl.build(p);  // a full rebuild carries the pool's value by pair identity
+  EXPECT_EQ(cnl.history(0)[1], 4.0);
 }
 
 }  // namespace

@@ -17,6 +17,28 @@ void NeighborList::configure(double skin, double gap, int history_stride, int th
   threads_ = std::max(threads, 1);
   x_build_.clear();
   inner_valid_ = false;
+  pool_used_ = 0;
+  pool_dirty_ = false;
+}
+
+void NeighborList::flush_pool() const {
+  if (!pool_dirty_) return;
+  const std::size_t st = std::size_t(stride_);
+  const long used = long(std::min<std::size_t>(pool_used_, pool_key_.size()));
+  const double* pool = pool_.get();
+#pragma omp parallel for num_threads(threads_) schedule(static)
+  for (long s = 0; s < used; ++s) {
+    const std::uint32_t key = pool_key_[std::size_t(s)];
+    const std::size_t k = key & ~kKeyZero;
+    if (key & kKeyZero) {
+      std::fill_n(history_.data() + k * st, st, 0.0);
+      active_[k] = 0;
+    } else {
+      std::copy_n(pool + std::size_t(s) * st, st, history_.data() + k * st);
+      active_[k] = 1;
+    }
+  }
+  pool_dirty_ = false;
 }
 
 void NeighborList::set_inner_margin(double margin) {
@@ -44,8 +66,10 @@ std::size_t NeighborList::inner_size() const {
 void NeighborList::build_inner(const Particles& p) {
   const std::size_t n = p.size();
   if (offset_.size() != n + 1) throw std::logic_error("neighbor: inner list before the list");
+  flush_pool();
   inner_.resize(partner_.size());
   inner_count_.resize(n);
+  row_slots_.resize(n + 1);
   x_inner_ = p.x;
   const double margin = inner_margin();
   const bool all = margin >= skin_;
@@ -56,20 +80,49 @@ void NeighborList::build_inner(const Particles& p) {
     const std::size_t i = std::size_t(li);
     const Vec3 xi = p.x[i];
     const double ri = p.radius[i] + gap_ + margin;
-    std::uint32_t m = 0;
+    std::uint32_t m = 0, live = 0;
     InnerPair* row = inner_.data() + offset_[i];
     for (std::uint32_t k = offset_[i]; k < offset_[i + 1]; ++k) {
       const std::uint32_t j = partner_[k];
       const double cut = ri + p.radius[j];
       if (all || (p.x[j] - xi).squaredNorm() < cut * cut) {
-        row[m++] = {k, j};
+        row[m++] = {k | kUnslotted, j};
+        live += active_[k];
       } else if (active_[k]) {  // apart by more than the reach: the contact is over
         std::fill_n(history_.data() + k * st, st, 0.0);
         active_[k] = 0;
       }
     }
     inner_count_[i] = m;
+    row_slots_[i + 1] = live;
   }
+  // the pool: the pairs with history first, in sweep order; room for every other inner pair
+  row_slots_[0] = 0;
+  for (std::size_t i = 0; i < n; ++i) row_slots_[i + 1] += row_slots_[i];
+  std::size_t total = 0;
+  for (std::uint32_t c : inner_count_) total += c;
+  if (total >= kHeldZero) throw std::length_error("neighbor: too many pairs for the history pool");
+  if (pool_capacity_ < total * st || !pool_) {
+    pool_capacity_ = std::max<std::size_t>(total * st + total * st / 4, 64);
+    pool_.reset(new double[pool_capacity_]);  // uninitialised: slots are written when handed out
+  }
+  pool_key_.resize(std::max<std::size_t>(total, 1));
+  double* const pool = pool_.get();
+#pragma omp parallel for num_threads(threads_) schedule(static)
+  for (long li = 0; li < ln; ++li) {
+    const std::size_t i = std::size_t(li);
+    std::uint32_t s = row_slots_[i];
+    InnerPair* row = inner_.data() + offset_[i];
+    for (std::uint32_t m = 0; m < inner_count_[i]; ++m) {
+      const std::uint32_t k = row[m].ref & ~kUnslotted;
+      if (!active_[k]) continue;
+      std::copy_n(history_.data() + std::size_t(k) * st, st, pool + std::size_t(s) * st);
+      pool_key_[s] = k;
+      row[m].ref = s++;
+    }
+  }
+  pool_used_ = row_slots_[n];
+  pool_dirty_ = false;
   inner_valid_ = true;
   ++inner_builds_;
 }
@@ -94,6 +147,8 @@ bool NeighborList::update(const Particles& p, bool force) {
 }
 
 void NeighborList::build(const Particles& p) {
+  flush_pool();
+  pool_used_ = 0;  // its keys index the list being replaced
   const std::size_t n = p.size();
   double rmax = 0;
   Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
@@ -223,6 +278,8 @@ void NeighborList::build(const Particles& p) {
 }
 
 void NeighborList::restore(const State& s) {
+  pool_used_ = 0;  // the pool holds nothing of the restored record
+  pool_dirty_ = false;
   x_build_ = s.x_build;
   offset_ = s.offset;
   partner_ = s.partner;
@@ -238,6 +295,8 @@ void NeighborList::restore(const State& s) {
 
 void NeighborList::renumber(const std::vector<long>& new_index) {
   if (offset_.size() != new_index.size() + 1) return;  // no list yet
+  flush_pool();
+  pool_used_ = 0;
   std::vector<std::uint32_t> off{0}, part;
   std::vector<double> hist;
   std::vector<std::uint8_t> act;
@@ -266,6 +325,8 @@ void NeighborList::renumber(const std::vector<long>& new_index) {
 void NeighborList::permute(const std::vector<std::uint32_t>& order) {
   const std::size_t n = order.size();
   if (offset_.size() != n + 1) return;  // no list for these particles
+  flush_pool();
+  pool_used_ = 0;
   std::vector<std::uint32_t> inv(n);
   for (std::size_t k = 0; k < n; ++k) inv[order[k]] = std::uint32_t(k);
   std::vector<std::uint32_t> off(n + 1, 0), part(partner_.size());
@@ -299,7 +360,8 @@ void NeighborList::permute(const std::vector<std::uint32_t>& order) {
 std::size_t NeighborList::memory_bytes() const {
   return x_build_.capacity() * sizeof(Vec3) + offset_.capacity() * 4 + partner_.capacity() * 4 +
          history_.capacity() * 8 + active_.capacity() + inner_.capacity() * sizeof(InnerPair) +
-         inner_count_.capacity() * 4 + x_inner_.capacity() * sizeof(Vec3) + (cell_start_.capacity() + cell_items_.capacity() + cell_of_.capacity()) * 4;
+         inner_count_.capacity() * 4 + x_inner_.capacity() * sizeof(Vec3) + pool_capacity_ * 8 +
+         (pool_key_.capacity() + row_slots_.capacity()) * 4 + (cell_start_.capacity() + cell_items_.capacity() + cell_of_.capacity()) * 4;
 }
 
 }  // namespace regolith

@@ -4,7 +4,9 @@
 // are sorted by the partner's id. Both are independent of the particles' storage order, so the
 // World may reorder particles (spatial sorting) without flipping any pair's orientation, and a
 // rebuild carries history over by a linear merge on ids.
+#include <algorithm>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "world/particles.hpp"
@@ -24,40 +26,82 @@ class NeighborList {
   std::size_t pairs() const { return partner_.size(); }
   const std::vector<std::uint32_t>& offsets() const { return offset_; }   // row i: [offset[i], offset[i+1])
   const std::vector<std::uint32_t>& partners() const { return partner_; }
-  // Writable history of pair k (marks the pair active, so that the engine clears it once the
-  // pair separates).
+  // History of pair k. The writable form marks the pair active (so that the engine clears it
+  // once the pair separates) and makes the inner list gather the histories anew.
   double* history(std::size_t k) {
+    edit_history();
     active_[k] = 1;
     return history_.data() + k * stride_;
   }
-  const double* history(std::size_t k) const { return history_.data() + k * stride_; }
+  const double* history(std::size_t k) const {
+    flush_pool();
+    return history_.data() + k * stride_;
+  }
   int stride() const { return stride_; }
-  void clear_history(std::size_t k) { std::fill_n(history_.data() + k * stride_, stride_, 0.0); }
+  void clear_history(std::size_t k) {
+    edit_history();
+    std::fill_n(history_.data() + k * stride_, stride_, 0.0);
+  }
   std::uint64_t builds() const { return builds_; }
   double skin() const { return skin_; }
   const std::vector<Vec3>& build_positions() const { return x_build_; }
   double rebuild_distance2() const { return 0.25 * skin_ * skin_; }
 
-  // Raw access for the engine's pair loop: history block base and the per-pair flag that is 0
-  // only when the pair's history is all zero.
-  double* history_data() { return history_.data(); }
-  std::uint8_t* active_data() { return active_.data(); }
 
   // Inner list: the pairs of the list whose surfaces were within gap + margin at its build; the
   // force loop visits only these. It is rebuilt when a particle moved more than margin/2 since
   // (or the list changed); a pair left out cannot touch before that, and its history is cleared
   // when it is left out, exactly as the force loop would clear it. Derived state only: results
   // do not depend on when it was built. Row i: entries [offsets()[i], offsets()[i] + count[i]).
+  //
+  // While the inner list lives, the history of its pairs lives in a pool of slots, packed in
+  // sweep order at build_inner (the pairs then in contact first, new contacts appended), so that
+  // the force loop reads a dense stream instead of one cache line per listed pair. Every reader
+  // of the list's history (history(), state(), build(), permute(), renumber()) first writes the
+  // pool back (flush_pool), so the list's own history stays the one exact record.
   struct InnerPair {
-    std::uint32_t k, j;  // index into the list (history, flags) and the partner
+    // ref: a pool slot s (live history), s | kHeldZero (the pair holds slot s, history zero), or
+    // kUnslotted | index into the list (no slot; history zero)
+    std::uint32_t ref, j;
   };
+  static constexpr std::uint32_t kUnslotted = 0x80000000u, kHeldZero = 0x40000000u;
+  static constexpr std::uint32_t kFlags = kUnslotted | kHeldZero;
+  // The force loop's side of the pool. touch(e): the pair touches; returns its slot (a pair
+  // without live history gets one, history zero). release(e): the pair separated; its history
+  // is forgotten (it keeps its slot for a later touch). One slot per inner pair at most, so the
+  // pool never runs out.
+  double* pool() { return pool_.get(); }
+  std::uint32_t touch(InnerPair& e) {
+    const std::uint32_t r = e.ref;
+    if (!(r & kFlags)) return r;
+    std::uint32_t s;
+    if (r & kUnslotted) {
+      s = __atomic_fetch_add(&pool_used_, 1u, __ATOMIC_RELAXED);
+      pool_key_[s] = r & ~kUnslotted;
+    } else {
+      s = r & ~kHeldZero;
+      pool_key_[s] &= ~kKeyZero;
+    }
+    std::fill_n(pool_.get() + std::size_t(s) * stride_, stride_, 0.0);
+    e.ref = s;
+    return s;
+  }
+  void release(InnerPair& e) {
+    const std::uint32_t s = e.ref;
+    if (s & kFlags) return;
+    pool_key_[s] |= kKeyZero;
+    e.ref = s | kHeldZero;
+  }
+  // A force loop is about to use the pool (touch, release, history writes): call it before.
+  void mark_pool_dirty() { pool_dirty_ = true; }
+
   void set_inner_margin(double margin);  // m; <= 0: automatic (0.2 skin); >= skin: every pair
   double inner_margin() const;
   bool inner_valid() const { return inner_valid_; }
   void build_inner(const Particles& p);
   const std::vector<Vec3>& inner_positions() const { return x_inner_; }
   double inner_rebuild_distance2() const;
-  const InnerPair* inner_pairs() const { return inner_.data(); }
+  InnerPair* inner_pairs() { return inner_.data(); }
   const std::uint32_t* inner_counts() const { return inner_count_.data(); }
   std::uint64_t inner_builds() const { return inner_builds_; }
   std::size_t inner_size() const;
@@ -69,7 +113,10 @@ class NeighborList {
     std::vector<double> history;
     std::uint64_t builds = 0;
   };
-  State state() const { return {x_build_, offset_, partner_, history_, builds_}; }
+  State state() const {
+    flush_pool();
+    return {x_build_, offset_, partner_, history_, builds_};
+  }
   void restore(const State& s);
   // Particles were removed/renumbered: new_index[i] is i's new index or -1 when removed
   // (order preserved). History of surviving pairs is kept.
@@ -80,12 +127,17 @@ class NeighborList {
   std::size_t memory_bytes() const;
 
  private:
+  void flush_pool() const;  // pool -> the list's history (const: the record does not change)
+  void edit_history() {     // the list's history is about to be written from outside
+    flush_pool();
+    inner_valid_ = false;
+  }
   double skin_ = 0, gap_ = 0;
   int stride_ = 0, threads_ = 1;
   std::vector<Vec3> x_build_;
   std::vector<std::uint32_t> offset_, partner_;
-  std::vector<double> history_;
-  std::vector<std::uint8_t> active_;
+  mutable std::vector<double> history_;
+  mutable std::vector<std::uint8_t> active_;
   // scratch for binning
   std::vector<std::uint32_t> cell_start_, cell_items_, cell_of_;
   std::uint64_t builds_ = 0;
@@ -95,6 +147,16 @@ class NeighborList {
   std::vector<std::uint32_t> inner_count_;
   std::vector<Vec3> x_inner_;
   std::uint64_t inner_builds_ = 0;
+  // history pool of the inner list: slots x stride doubles (uninitialised beyond pool_used_),
+  // the list index of each slot (| kKeyZero while its history is zero), slots handed out, and
+  // whether the pool was written since the last flush
+  std::unique_ptr<double[]> pool_;
+  std::size_t pool_capacity_ = 0;
+  std::vector<std::uint32_t> pool_key_;
+  std::uint32_t pool_used_ = 0;
+  static constexpr std::uint32_t kKeyZero = 0x80000000u;  // pool_key_ flag: the slot's history is zero
+  mutable bool pool_dirty_ = false;
+  std::vector<std::uint32_t> row_slots_;  // scratch: pool slots per row at build_inner
 };
 
 }  // namespace regolith

@@ -262,8 +262,8 @@ void World::prepare_partition() {
 template <class Law>
 std::size_t World::pair_rows(const Law& law, long lo, long hi, long own_lo, long own_hi, int tid) {
   const std::uint32_t* off = nlist_.offsets().data();
-  double* hist = nlist_.history_data();
-  std::uint8_t* act = nlist_.active_data();
+  NeighborList& nl = nlist_;
+  double* const pool = nl.pool();
   const std::size_t stride = std::size_t(nlist_.stride());
   const PosRad* pos = pos_.data();
   const Kin* kin = kin_.data();
@@ -274,7 +274,7 @@ std::size_t World::pair_rows(const Law& law, long lo, long hi, long own_lo, long
   const std::size_t span = std::size_t(own_hi - own_lo);
   std::size_t touching = 0;
   PairOut o;
-  const NeighborList::InnerPair* inner = nlist_.inner_pairs();
+  NeighborList::InnerPair* const inner = nlist_.inner_pairs();
   const std::uint32_t* count = nlist_.inner_counts();
   for (long li = lo; li < hi; ++li) {
     const std::size_t i = std::size_t(li);
@@ -282,23 +282,23 @@ std::size_t World::pair_rows(const Law& law, long lo, long hi, long own_lo, long
     const Kin& ki = kin[i];
     double fi[3] = {0, 0, 0}, ti[3] = {0, 0, 0};
     int ci = 0;
-    const NeighborList::InnerPair* e = inner + off[i];
-    const NeighborList::InnerPair* eend = e + count[i];
+    NeighborList::InnerPair* e = inner + off[i];
+    NeighborList::InnerPair* const eend = e + count[i];
     for (; e != eend; ++e) {
-      const std::size_t k = e->k, j = e->j;
+      const std::size_t j = e->j;
       const PosRad& pj = pos[j];
       const double dx = pi.x - pj.x, dy = pi.y - pj.y, dz = pi.z - pj.z;
       const double dist2 = dx * dx + dy * dy + dz * dz;
       const double reach = pi.r + pj.r + law.gap;
-      double* h = hist + k * stride;
-      if (dist2 >= reach * reach || !law.eval(i, j, pi, pj, ki, kin[j], dx, dy, dz, dist2, h, o)) {
-        if (act[k]) {  // separated: forget the history
-          std::fill_n(h, stride, 0.0);
-          act[k] = 0;
-        }
+      if (dist2 >= reach * reach) {  // separated: forget the history
+        nl.release(*e);
         continue;
       }
-      act[k] = 1;
+      double* h = pool + std::size_t(nl.touch(*e)) * stride;
+      if (!law.eval(i, j, pi, pj, ki, kin[j], dx, dy, dz, dist2, h, o)) {
+        nl.release(*e);
+        continue;
+      }
       for (int c = 0; c < 3; ++c) {
         fi[c] += o.f[c];
         ti[c] += o.ti[c];
@@ -328,8 +328,9 @@ namespace {
 // the thread's buffer for the partners outside them. Passed by value so that the scatter loop
 // keeps everything in registers.
 struct BatchSink {
-  double* hist;
-  std::uint8_t* act;
+  double* pool;
+  NeighborList* nl;
+  NeighborList::InnerPair* inner;
   std::size_t stride;
   int lt, lr;
   bool rolling;
@@ -350,20 +351,16 @@ __attribute__((noinline)) std::size_t evaluate_batch(const HertzMindlinCoeffs& c
                                                      const std::uint32_t* bk, int nb, const BatchSink s) {
   hertz_mindlin_batch<Rolling>(c, b, nb, dt);
   std::size_t touching = 0;
-  double* const hist = s.hist;
-  std::uint8_t* const act = s.act;
   const std::size_t stride = s.stride;
   const int lt = s.lt, lr = s.lr;
   for (int l = 0; l < nb; ++l) {
-    const std::size_t i = bi[l], j = bj[l], k = bk[l];
-    double* h = hist + k * stride;
+    const std::size_t i = bi[l], j = bj[l];
+    NeighborList::InnerPair& e = s.inner[bk[l]];
     if (b.touch[l] == 0) {  // not touching after all (rounding at the rim): as a separated pair
-      if (act[k]) {
-        std::fill_n(h, stride, 0.0);
-        act[k] = 0;
-      }
+      s.nl->release(e);
       continue;
     }
+    double* h = s.pool + std::size_t(e.ref) * stride;
     const double fx = b.fx[l], fy = b.fy[l], fz = b.fz[l];
     h[lt] = b.htx[l];
     h[lt + 1] = b.hty[l];
@@ -373,7 +370,6 @@ __attribute__((noinline)) std::size_t evaluate_batch(const HertzMindlinCoeffs& c
       h[lr + 1] = b.hry[l];
       h[lr + 2] = b.hrz[l];
     }
-    act[k] = 1;
     double* fi = s.F + 3 * i;
     double* ti = s.M + 3 * i;
     fi[0] += fx;
@@ -416,8 +412,8 @@ std::size_t World::pair_rows_batched(long lo, long hi, long own_lo, long own_hi,
   constexpr int kCap = HertzMindlinBatch::kCapacity;
   static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 must be three packed doubles");
   const std::uint32_t* const off = nlist_.offsets().data();
-  double* const hist = nlist_.history_data();
-  std::uint8_t* const act = nlist_.active_data();
+  NeighborList& nl = nlist_;
+  double* const pool = nl.pool();
   const std::size_t stride = std::size_t(nlist_.stride());
   const int lt = model_.layout().tangential, lr = model_.layout().rolling;
   const PosRad* const pos = pos_.data();
@@ -426,7 +422,8 @@ std::size_t World::pair_rows_batched(long lo, long hi, long own_lo, long own_hi,
   const HertzMindlinCoeffs c = fast_coeffs_[0];
   const bool rolling = Rolling && c.mur > 0;
   const double dt = dt_;
-  const BatchSink sink{hist, act, stride, lt, lr, rolling, p_.f.data()->data(), p_.t.data()->data(),
+  NeighborList::InnerPair* const inner = nlist_.inner_pairs();
+  const BatchSink sink{pool, &nl, inner, stride, lt, lr, rolling, p_.f.data()->data(), p_.t.data()->data(),
                        p_.contacts.data(), tb.f.empty() ? nullptr : tb.f.data()->data(),
                        tb.t.empty() ? nullptr : tb.t.data()->data(), tb.c.data(), std::size_t(own_lo),
                        std::size_t(own_hi - own_lo), std::size_t(tb.lo)};
@@ -435,29 +432,25 @@ std::size_t World::pair_rows_batched(long lo, long hi, long own_lo, long own_hi,
   std::uint32_t bi[kCap], bj[kCap], bk[kCap];
   int nb = 0;
   std::size_t touching = 0;
-  const NeighborList::InnerPair* const inner = nlist_.inner_pairs();
   const std::uint32_t* const count = nlist_.inner_counts();
   for (long li = lo; li < hi; ++li) {
     const std::size_t i = std::size_t(li);
     const PosRad pi = pos[i];
     const Kin& ki = kin[i];
-    const NeighborList::InnerPair* e = inner + off[i];
-    const NeighborList::InnerPair* const eend = e + count[i];
+    NeighborList::InnerPair* e = inner + off[i];
+    NeighborList::InnerPair* const eend = e + count[i];
     for (; e != eend; ++e) {
-      const std::size_t k = e->k, j = e->j;
+      const std::size_t j = e->j;
       const PosRad& pj = pos[j];
       const double dx = pi.x - pj.x, dy = pi.y - pj.y, dz = pi.z - pj.z;
       const double dist2 = dx * dx + dy * dy + dz * dz;
       const double reach = pi.r + pj.r;
-      if (dist2 >= reach * reach) {
-        if (act[k]) {  // separated: forget the history
-          std::fill_n(hist + k * stride, stride, 0.0);
-          act[k] = 0;
-        }
+      if (dist2 >= reach * reach) {  // separated: forget the history
+        nl.release(*e);
         continue;
       }
       const Kin& kj = kin[j];
-      const double* h = hist + k * stride;
+      const double* h = pool + std::size_t(nl.touch(*e)) * stride;
       b.dx[nb] = dx;
       b.dy[nb] = dy;
       b.dz[nb] = dz;
@@ -485,7 +478,7 @@ std::size_t World::pair_rows_batched(long lo, long hi, long own_lo, long own_hi,
       }
       bi[nb] = std::uint32_t(i);
       bj[nb] = std::uint32_t(j);
-      bk[nb] = std::uint32_t(k);
+      bk[nb] = std::uint32_t(e - inner);
       if (++nb == kCap) {
         touching += evaluate_batch<Rolling>(c, dt, b, bi, bj, bk, nb, sink);
         nb = 0;
@@ -716,6 +709,7 @@ void World::compute_forces(bool kick, bool fused) {
   int flagged = 0, next_build = 0, next_inner = 0, moved = 0, moved_inner = 0;
   const bool preset = forces_preset_ || fused;
   forces_preset_ = false;
+  nlist_.mark_pool_dirty();  // the pair loops write the history pool
 #pragma omp parallel num_threads(T) reduction(+ : touching) \
     reduction(| : flagged, next_build, next_inner, moved, moved_inner)
   {
