@@ -169,6 +169,7 @@ struct Snapshot {
   bool has_clumps = false;
   std::vector<ClumpSet::State> clumps;
   CheckpointExtras extras;
+  std::vector<long> thread_rows;
 };
 
 std::string read_file(const std::string& path) {
@@ -192,7 +193,7 @@ std::string open_payload(const std::string& path, std::uint32_t* version) {
   std::memcpy(&order, s.data() + 12, 4);
   std::memcpy(&n, s.data() + 16, 8);
   if (order != kByteOrderTag) fail("written on a machine of the other byte order");
-  if (ver != kCheckpointVersion)
+  if (ver != kCheckpointVersion && ver != 1)
     fail("format version " + std::to_string(ver) + ", this build reads version " +
          std::to_string(kCheckpointVersion));
   const std::size_t want = kHeaderBytes + n + 8;
@@ -290,6 +291,10 @@ Snapshot parse(const std::string& path) {
     r.fail("neighbour list inconsistent with " + std::to_string(n) + " particles");
   for (std::uint32_t j : s.nlist.partner)
     if (j >= n) r.fail("neighbour index out of range");
+  if (s.info.version >= 2) {
+    r.section("PART");
+    for (std::int64_t b : r.get_vec<std::int64_t>("thread partition")) s.thread_rows.push_back(long(b));
+  }
 
   r.section("WALL");
   const std::uint64_t nw = r.get<std::uint64_t>("wall count");
@@ -438,6 +443,10 @@ void save_checkpoint(const World& w, const std::string& path, const CheckpointEx
   o.put_vec(ns.partner);
   o.put_vec(ns.history);
   o.put<std::uint64_t>(ns.builds);
+  o.section("PART");  // the summation order of a thread count depends on it
+  std::vector<std::int64_t> rows;
+  for (long b : cw.thread_rows()) rows.push_back(b);
+  o.put_vec(rows);
 
   o.section("WALL");
   o.put<std::uint64_t>(cw.walls().size());
@@ -589,6 +598,7 @@ CheckpointInfo restore_checkpoint(World& w, const std::string& path, CheckpointE
   p.contacts = s.p.contacts;
   w.wall_history() = std::move(s.wall_hist);
   w.restore_neighbors(s.nlist);
+  w.restore_thread_rows(s.thread_rows);
   for (std::size_t k = 0; k < s.walls.size(); ++k) {
     w.walls()[k]->force = s.walls[k].force;
     w.walls()[k]->torque = s.walls[k].torque;

@@ -39,7 +39,8 @@ struct CheckpointInfo {
   int threads = 0;  // thread count of the saving run: bit-identity needs the same
 };
 
-constexpr std::uint32_t kCheckpointVersion = 1;
+// 2: the threads' row partition (PART) follows the neighbour list; version 1 files still load
+constexpr std::uint32_t kCheckpointVersion = 2;
 
 // The world must be initialised. Written to path + ".tmp" and renamed, so a crash mid-write
 // never leaves a broken checkpoint under the final name.

@@ -38,6 +38,11 @@ class NeighborList {
     return history_.data() + k * stride_;
   }
   int stride() const { return stride_; }
+  // Per listed pair: 1 when its history may be non-zero (the pair touched when last seen).
+  const std::vector<std::uint8_t>& active_flags() const {
+    flush_pool();
+    return active_;
+  }
   void clear_history(std::size_t k) {
     edit_history();
     std::fill_n(history_.data() + k * stride_, stride_, 0.0);

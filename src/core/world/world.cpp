@@ -207,8 +207,11 @@ void World::refresh_packed() {
   }
 }
 
-// Rows of each thread: contiguous, balanced by pairs plus a per-particle share (walls,
-// integration); the window of foreign partners each thread must buffer.
+// Rows of each thread: contiguous, balanced by an estimate of each row's cost; the window of
+// foreign partners each thread must buffer. The estimate, in rough nanoseconds of this engine's
+// loops: a particle's drift and kick, each listed pair's screening, each pair in contact (its
+// flag carried by the list) and each wall contact (the general contact kernel), so that the
+// dense base of a pile and the particles on a plate do not all land on one thread.
 void World::prepare_partition() {
   const int T = settings_.threads;
   const long n = long(p_.size());
@@ -219,17 +222,41 @@ void World::prepare_partition() {
   const auto& part = nlist_.partners();
   row_bounds_.assign(T + 1, 0);
   row_bounds_[T] = n;
-  const double total = double(off[n]) + 2.0 * double(n);
-  for (int t = 1; t < T; ++t) {
-    const double target = total * t / T;
-    long lo = row_bounds_[t - 1], hi = n;  // first row i with off[i] + 2 i >= target
-    while (lo < hi) {
-      const long mid = (lo + hi) / 2;
-      if (double(off[mid]) + 2.0 * double(mid) < target) lo = mid + 1;
-      else hi = mid;
+  if (T > 1) {
+    constexpr double kParticle = 25, kListed = 2, kTouching = 30, kWallContact = 150;
+    const std::vector<std::uint8_t>& act = nlist_.active_flags();
+    std::vector<double> cost(std::size_t(n) + 1, 0.0);
+    for (long i = 0; i < n; ++i) {
+      double c = kParticle + kListed * double(off[i + 1] - off[i]);
+      if (act.size() == part.size())
+        for (std::uint32_t k = off[i]; k < off[i + 1]; ++k) c += kTouching * act[k];
+      c += kWallContact * double(wall_hist_[std::size_t(i)].size());
+      cost[std::size_t(i) + 1] = cost[std::size_t(i)] + c;
     }
-    row_bounds_[t] = lo;
+    for (int t = 1; t < T; ++t) {
+      const double target = cost[std::size_t(n)] * t / T;
+      row_bounds_[t] = long(std::lower_bound(cost.begin() + row_bounds_[t - 1], cost.end(), target) - cost.begin());
+      row_bounds_[t] = std::min(std::max(row_bounds_[t], row_bounds_[t - 1]), n);
+    }
   }
+  derive_partition_windows();
+}
+
+void World::restore_thread_rows(const std::vector<long>& rows) {
+  const int T = settings_.threads;
+  const long n = long(p_.size());
+  if (int(rows.size()) != T + 1 || rows.front() != 0 || rows.back() != n ||
+      nlist_.offsets().size() != std::size_t(n) + 1 || !std::is_sorted(rows.begin(), rows.end()))
+    return;
+  row_bounds_ = rows;
+  derive_partition_windows();
+}
+
+void World::derive_partition_windows() {
+  const int T = settings_.threads;
+  const long n = long(p_.size());
+  const auto& off = nlist_.offsets();
+  const auto& part = nlist_.partners();
   tbuf_.resize(T);
   long window = 0;
 #pragma omp parallel num_threads(T)
@@ -256,6 +283,21 @@ void World::prepare_partition() {
     tb.c.resize(std::size_t(tb.hi - tb.lo));
   }
   window_ = window;
+  // zones of each thread: the rows that other threads' pairs reach (read and add to), at either
+  // end of its range; the rest, the interior, only its own pairs touch
+  zones_.assign(2 * std::size_t(T), 0);
+  for (int t = 0; t < T; ++t) {
+    const long lo = row_bounds_[t], hi = row_bounds_[t + 1];
+    long zl = lo, zh = hi;
+    for (int u = 0; u < T; ++u) {
+      const ThreadBuffer& ub = tbuf_[u];
+      if (u == t || ub.hi <= ub.lo) continue;
+      if (u < t) zl = std::max(zl, std::min(ub.hi, hi));
+      else zh = std::min(zh, std::max(ub.lo, lo));
+    }
+    zones_[2 * t] = zl;
+    zones_[2 * t + 1] = std::max(zh, zl);
+  }
   partition_builds_ = nlist_.builds();
 }
 
@@ -716,8 +758,7 @@ void World::compute_forces(bool kick, bool fused) {
     const int tid = omp_get_thread_num();
     const long lo = row_bounds_[tid], hi = row_bounds_[tid + 1];
     // zones: [lo, zl) and [zh, hi) may receive pairs of other threads; [zl, zh) is the interior
-    const long zl = T > 1 ? std::min(lo + W, hi) : lo;
-    const long zh = T > 1 ? std::max(hi - W, zl) : hi;
+    const long zl = zones_[2 * tid], zh = zones_[2 * tid + 1];
     auto pairs = [&](long a, long b) {
       if (a >= b) return;
       if (fast) {

@@ -137,6 +137,11 @@ class World {
     touched(nlist_).restore(s);
     partition_builds_ = ~std::uint64_t(0);
   }
+  // The threads' rows, [rows[t], rows[t+1]): balanced by the contact state at the last list
+  // build, so a restart must install them (after restore_neighbors) to sum in the same order.
+  // Ignored when they do not fit this world's thread count and particles.
+  const std::vector<long>& thread_rows() const { return row_bounds_; }
+  void restore_thread_rows(const std::vector<long>& rows);
 
  private:
   template <class T>
@@ -158,6 +163,7 @@ class World {
   void refresh_packed();
   void sort_particles();
   void prepare_partition();
+  void derive_partition_windows();  // from row_bounds_ and the list: buffers, window_, zones_
   struct WallPlaneScreen {  // a PlaneWall's plane, to skip far particles without a virtual call
     bool plane = false;
     double px = 0, py = 0, pz = 0, nx = 0, ny = 0, nz = 0;
@@ -203,6 +209,7 @@ class World {
   std::vector<Kin> kin_;
   std::vector<long> row_bounds_;          // thread t owns rows [row_bounds_[t], row_bounds_[t+1])
   long window_ = 0;                       // largest |j - i| of a listed pair (i, j)
+  std::vector<long> zones_;               // thread t's interior rows: [zones_[2t], zones_[2t+1])
   std::vector<ThreadBuffer> tbuf_;
   std::uint64_t partition_builds_ = ~std::uint64_t(0);
   std::vector<Vec3> wall_f_, wall_t_;     // per thread x wall loads
