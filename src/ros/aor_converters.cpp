@@ -1,6 +1,8 @@
 #include "aor_converters.hpp"
 
 #include <sensor_msgs/PointField.h>
+
+#include "calibration/parameter_names.hpp"
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -21,27 +23,10 @@ std::string fmt(double x) {
 
 std::string idx(const char* field, std::size_t i) { return std::string(field) + "[" + std::to_string(i) + "]"; }
 
-bool known(const std::string& name) {
-  const auto n = AorConfig::parameter_names();
-  return std::find(n.begin(), n.end(), name) != n.end();
-}
-
-std::string known_list() {
-  std::string s;
-  for (const auto& n : AorConfig::parameter_names()) s += (s.empty() ? "" : ", ") + n;
-  return s;
-}
+std::string known_list() { return calibration::joined_names(AorConfig::parameter_names()); }
 
 void check_names(const std::vector<std::string>& names) {
-  for (std::size_t i = 0; i < names.size(); ++i) {
-    if (names[i].empty()) throw std::invalid_argument(idx("parameter_names", i) + ": empty name");
-    if (!known(names[i]))
-      throw std::invalid_argument(idx("parameter_names", i) + ": unknown parameter '" + names[i] +
-                                  "'; known: " + known_list());
-    for (std::size_t j = 0; j < i; ++j)
-      if (names[j] == names[i])
-        throw std::invalid_argument(idx("parameter_names", i) + ": '" + names[i] + "' given twice");
-  }
+  calibration::check_parameter_names(names, AorConfig::parameter_names());
 }
 
 std::string coding_text(calibration::Coding c) {

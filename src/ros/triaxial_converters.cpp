@@ -8,6 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "calibration/parameter_names.hpp"
 #include "io/recordings.hpp"
 #include "protocols/mohr_coulomb.hpp"
 
@@ -28,31 +29,15 @@ std::string fmt(double x, int digits = 6) {
 
 std::string idx(const char* field, std::size_t i) { return std::string(field) + "[" + std::to_string(i) + "]"; }
 
-bool known(const std::string& name) {
-  const auto n = TriaxialConfig::parameter_names();
-  return std::find(n.begin(), n.end(), name) != n.end();
-}
-
-std::string known_list() {
-  std::string s;
-  for (const auto& n : TriaxialConfig::parameter_names()) s += (s.empty() ? "" : ", ") + n;
-  return s;
-}
+std::string known_list() { return calibration::joined_names(TriaxialConfig::parameter_names()); }
 
 // Names must be known, non-empty and unique. confining_stress is refused: the request's
 // confining_stresses_pa sets it (one test each), and two ways to set one value only confuse.
 void check_names(const std::vector<std::string>& names, const char* stress_field) {
-  for (std::size_t i = 0; i < names.size(); ++i) {
-    if (names[i].empty()) throw std::invalid_argument(idx("parameter_names", i) + ": empty name");
+  for (std::size_t i = 0; i < names.size(); ++i)
     if (names[i] == "confining_stress")
       throw std::invalid_argument(idx("parameter_names", i) + ": confining_stress is set by " + stress_field);
-    if (!known(names[i]))
-      throw std::invalid_argument(idx("parameter_names", i) + ": unknown parameter '" + names[i] +
-                                  "'; known: " + known_list());
-    for (std::size_t j = 0; j < i; ++j)
-      if (names[j] == names[i])
-        throw std::invalid_argument(idx("parameter_names", i) + ": '" + names[i] + "' given twice");
-  }
+  calibration::check_parameter_names(names, TriaxialConfig::parameter_names());
 }
 
 // Strengths of parallel bonds may be +inf (unbreakable); every other named parameter must be finite.

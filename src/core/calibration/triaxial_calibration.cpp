@@ -18,6 +18,7 @@
 #include <stdexcept>
 
 #include "calibration/design.hpp"
+#include "calibration/parameter_names.hpp"
 #include "calibration/regression.hpp"
 #include "calibration/response_model.hpp"
 #include "io/atomic_file.hpp"
@@ -39,14 +40,9 @@ std::string fmt(double x, int digits = 6) {
 std::string squote(const std::string& s) { return "'" + s + "'"; }
 
 bool is_known_parameter(const std::string& name) {
-  const auto names = TriaxialConfig::parameter_names();
-  return std::find(names.begin(), names.end(), name) != names.end();
+  return calibration::is_known_name(TriaxialConfig::parameter_names(), name);
 }
-std::string known_parameters() {
-  std::string s;
-  for (const auto& n : TriaxialConfig::parameter_names()) s += (s.empty() ? "" : ", ") + n;
-  return s;
-}
+std::string known_parameters() { return calibration::joined_names(TriaxialConfig::parameter_names()); }
 
 int factorial_levels(const TriaxialCalibrationOptions& o) { return o.levels > 0 ? o.levels : 3; }
 int lhs_points(const TriaxialCalibrationOptions& o) {
