@@ -315,9 +315,10 @@ TEST(EngineMachinery, ThreadCountsAgreeToRounding) {
 }
 
 // The fused pass of World::step (drift, pairs and kick in one sweep) must give the bits of the
-// separate loops, at one and two threads (two: zones at the thread boundary, buffer reduction).
+// separate loops, at one, two and three threads (zones at thread boundaries, buffer reduction;
+// three: a middle thread with zones at both ends).
 TEST(EngineMachinery, FusedPassGivesTheSameBits) {
-  for (int threads : {1, 2}) {
+  for (int threads : {1, 2, 3}) {
     World a, b;
     build_heap(a, threads, true);
     build_heap(b, threads, true);
