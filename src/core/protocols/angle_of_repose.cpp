@@ -20,6 +20,7 @@
 #include <random>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 #include "geometry/cone_wall.hpp"
 #include "geometry/cylinder_wall.hpp"
@@ -1012,7 +1013,7 @@ class Runner {
 
   // ---------------------------------------------------------------- observables
   std::size_t units() const {
-    if (!clumps_) return world_->particles().size();
+    if (!clumps_) return std::as_const(*world_).particles().size();
     return units_;
   }
   // Kinetic energy of the stop criterion, per particle (per clump). Spin about the vertical is left
@@ -1020,7 +1021,7 @@ class Runner {
   // spin in place forever without moving; it is no sign of a pile that is still forming.
   double criterion_ke() const {
     if (clumps_) return world_->kinetic_energy();
-    const Particles& p = world_->particles();
+    const Particles& p = std::as_const(*world_).particles();
     double e = 0;
     for (std::size_t i = 0; i < p.size(); ++i) {
       const Vec3& w = p.w[i];
@@ -1030,7 +1031,7 @@ class Runner {
   }
   double ke_per_unit() const { return criterion_ke() / double(std::max<std::size_t>(units(), 1)); }
   std::size_t count_in_source() const {
-    const Particles& p = world_->particles();
+    const Particles& p = std::as_const(*world_).particles();
     std::size_t n = 0;
     if (cylinder_) {
       for (std::size_t i = 0; i < p.size(); ++i) n += p.x[i].z() > cylinder_bottom() ? 1 : 0;
@@ -1041,20 +1042,20 @@ class Runner {
   }
   double cylinder_bottom() const { return cylinder_->axis_point().z() + cylinder_->z0(); }
   double top_of_particles() const {
-    const Particles& p = world_->particles();
+    const Particles& p = std::as_const(*world_).particles();
     double t = 0;
     for (std::size_t i = 0; i < p.size(); ++i) t = std::max(t, p.x[i].z() + p.radius[i]);
     return t;
   }
   std::size_t count_slow() const {
-    const Particles& p = world_->particles();
+    const Particles& p = std::as_const(*world_).particles();
     std::size_t n = 0;
     for (const auto& v : p.v) n += v.squaredNorm() < 1e-4 ? 1 : 0;  // below 1 cm/s
     return n;
   }
   // Highest resting particle top below the funnel outlet (funnel_lifted).
   double pile_tip() const {
-    const Particles& p = world_->particles();
+    const Particles& p = std::as_const(*world_).particles();
     const double gap = c_.lift_gap_diameters * d50_;
     const double vslow = std::max(0.02, 0.25 * std::sqrt(2 * c_.gravity * gap));
     double tip = 0;
@@ -1067,12 +1068,12 @@ class Runner {
   }
 
   void remove_lost() {
-    const Particles& p = world_->particles();
+    const Particles& p = std::as_const(*world_).particles();
     const double zlim = -2 * dmax_;
     std::size_t lost = 0;
     for (std::size_t i = 0; i < p.size(); ++i) lost += (p.x[i].z() < zlim && p.body[i] < 0) ? 1 : 0;
     if (lost) lost_ += world_->remove_particles_if_not([&](std::size_t i) { return p.x[i].z() >= zlim; });
-    if (world_->particles().size() == 0) throw std::runtime_error("every particle left the plate");
+    if (std::as_const(*world_).particles().size() == 0) throw std::runtime_error("every particle left the plate");
   }
 
   void set_funnel_velocity(double vz) {
@@ -1085,7 +1086,7 @@ class Runner {
     p.phase = phase_name(ph);
     p.simulated_time = world_->time();
     p.kinetic_energy = world_->kinetic_energy();
-    p.particles = world_->particles().size();
+    p.particles = std::as_const(*world_).particles().size();
     p.settled = count_slow();
     double f = 0;
     switch (ph) {
@@ -1244,7 +1245,7 @@ class Runner {
 
   // ---------------------------------------------------------------- measurement
   void measure() {
-    const Particles& p = world_->particles();
+    const Particles& p = std::as_const(*world_).particles();
     std::vector<Eigen::Vector3d> x;
     std::vector<double> r;
     double mass = 0;
