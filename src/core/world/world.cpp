@@ -177,6 +177,9 @@ struct HertzMindlinLaw {
   }
 };
 
+// Rows per chunk of the parallel loops that run drift_rows / kick_rows outside compute_forces.
+constexpr long kRowChunk = 1024;
+
 inline void add3(Vec3& a, const double* b) {
   a[0] += b[0];
   a[1] += b[1];
@@ -705,9 +708,9 @@ inline void World::kick_rows(long lo, long hi, bool predict, int& flagged, int& 
 // drifting ahead of the block by the list's window (the largest |j - i| of a pair), evaluating
 // the block's pairs, and kicking (walls first) the particles that lie a window behind it, whose
 // every pair is done. Each particle is thus drifted, paired and kicked while its data is still
-// in cache, instead of three sweeps over all arrays. The particles within a window of a thread
-// boundary (zones) receive pairs from the neighbouring thread: they are drifted before a barrier
-// and kicked after the buffers are reduced. Per particle the operations and their order are
+// in cache, instead of three sweeps over all arrays. The rows that other threads' pairs reach
+// (zones, at the ends of a thread's range; derive_partition_windows) are drifted before a
+// barrier and kicked after the buffers are reduced. Per particle the operations and their order are
 // those of the unfused pass (which visits the walls of a thread's interior before its zones for
 // that reason), so the two give the same bits and either may be taken at any step.
 void World::compute_forces(bool kick, bool fused) {
@@ -942,10 +945,10 @@ void World::step() {
   // Without clumps nothing reads the old loads after this loop, so it resets them (to gravity)
   // here instead of compute_forces doing so in a loop of its own.
   const bool preset = !bodies_;
-  constexpr long kChunk = 1024;
-  const long chunks = (n + kChunk - 1) / kChunk;
+  const long chunks = (n + kRowChunk - 1) / kRowChunk;
 #pragma omp parallel for num_threads(settings_.threads) schedule(static) reduction(| : moved, moved_inner)
-  for (long c = 0; c < chunks; ++c) drift_rows(c * kChunk, std::min(n, (c + 1) * kChunk), preset, moved, moved_inner);
+  for (long c = 0; c < chunks; ++c)
+    drift_rows(c * kRowChunk, std::min(n, (c + 1) * kRowChunk), preset, moved, moved_inner);
   if (bodies_) {
     bodies_->first_half(p_, dt);
     moved_inner = 0;
@@ -982,9 +985,11 @@ void World::step() {
 // Verlet for free spheres and the same cheap instability screen.
 void World::kick_after_hooks() {
   const long n = long(p_.size());
+  const long chunks = (n + kRowChunk - 1) / kRowChunk;
   int flagged = 0, unused_build = 0, unused_inner = 0;
 #pragma omp parallel for num_threads(settings_.threads) schedule(static) reduction(| : flagged)
-  for (long i = 0; i < n; ++i) kick_rows(i, i + 1, false, flagged, unused_build, unused_inner);
+  for (long c = 0; c < chunks; ++c)
+    kick_rows(c * kRowChunk, std::min(n, (c + 1) * kRowChunk), false, flagged, unused_build, unused_inner);
   stability_flag_ = flagged;
 }
 

@@ -50,8 +50,9 @@ class World {
   World() = default;
   explicit World(const WorldSettings& s) : settings_(s) {}
 
-  // Every non-const accessor drops the displacement prediction of the last step (see step()):
-  // whatever the caller changes through it is seen by the next step's rebuild screen.
+  // Every non-const accessor that can move particles or change the lists drops the displacement
+  // prediction of the last step (see step()), so that the next step's rebuild screen sees the
+  // change; walls() does not (walls do not enter the neighbour lists).
   WorldSettings& settings() { return touched(settings_); }
   const WorldSettings& settings() const { return settings_; }
   MaterialTable& materials() { return touched(materials_); }
@@ -89,8 +90,9 @@ class World {
   void run(std::uint64_t steps) { for (std::uint64_t k = 0; k < steps; ++k) step(); }
   // Steps taken by the fused pass (drift, forces and kick swept together over the spatially
   // sorted rows, so that each particle's data is touched while it is in cache), and steps whose
-  // fused drift found a particle past the rebuild distance that the prediction had not seen
-  // (state changed behind the world's back): the list is rebuilt at the next step.
+  // fused drift found a particle past the full list's rebuild distance that the prediction had
+  // not seen (state changed behind the world's back): the list is rebuilt at the next step. (A
+  // particle past only the inner list's distance makes the next step rebuild that list, uncounted.)
   std::uint64_t fused_steps() const { return fused_steps_; }
   std::uint64_t prediction_misses() const { return prediction_misses_; }
   // Largest |j - i| of a listed pair (i, j): how far in storage order a particle's partners lie.
