@@ -1,8 +1,6 @@
 #include "aor_converters.hpp"
 
 #include <sensor_msgs/PointField.h>
-
-#include "calibration/parameter_names.hpp"
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -11,6 +9,8 @@
 #include <filesystem>
 #include <map>
 #include <stdexcept>
+
+#include "calibration/parameter_names.hpp"
 
 namespace regolith::ros_interface {
 namespace {

@@ -13,6 +13,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "calibration/parameter_names.hpp"
 #include "calibration/regression.hpp"
 #include "contact/contact_model.hpp"
 #include "io/atomic_file.hpp"
@@ -86,15 +87,9 @@ std::string slot_hint(const std::string& name, const ContactModelSpec& spec) {
 }
 
 bool is_known_parameter(const std::string& name) {
-  const auto names = AorConfig::parameter_names();
-  return std::find(names.begin(), names.end(), name) != names.end();
+  return calibration::is_known_name(AorConfig::parameter_names(), name);
 }
-
-std::string known_parameters() {
-  std::string s;
-  for (const auto& n : AorConfig::parameter_names()) s += (s.empty() ? "" : ", ") + n;
-  return s;
-}
+std::string known_parameters() { return calibration::joined_names(AorConfig::parameter_names()); }
 
 int default_levels(const AorCalibrationOptions& o) {
   if (o.levels > 0) return o.levels;
