@@ -385,7 +385,7 @@ TEST(EngineMachinery, HistoryPoolKeepsAndForgetsHistory) {
   nl.build(p);
   ASSERT_EQ(nl.pairs(), 1u);
   nl.build_inner(p);
-  ASSERT_EQ(nl.inner_counts()[0], 1u);
+  ASSERT_EQ(nl.inner_offsets()[1] - nl.inner_offsets()[0], 1u);  // row 0 holds the pair
   nl.mark_pool_dirty();
   NeighborList::InnerPair& e = nl.inner_pairs()[0];
   double* h = nl.pool() + std::size_t(nl.touch(e)) * 3;
@@ -414,6 +414,52 @@ TEST(EngineMachinery, HistoryPoolKeepsAndForgetsHistory) {
   h[1] = 4.0;
   nl.build(p);  // a full rebuild carries the pool's value by pair identity
   EXPECT_EQ(cnl.history(0)[1], 4.0);
+}
+
+// The list keeps a pair in the row of its smaller id; the inner list in the row of its lower
+// storage index. When the two disagree the pool holds the history as seen from the other
+// particle: the odd components (vectors of the relative motion) negated, the even ones as they
+// are, and the list's record and a rebuilt pool see the values the right way round.
+TEST(EngineMachinery, InnerListStoresEachPairAtItsLowerIndex) {
+  Particles p;
+  p.add(Vec3(0, 0, 0), 1e-3, 2500, 0);
+  p.add(Vec3(1.9e-3, 0, 0), 1e-3, 2500, 0);
+  p.add(Vec3(3.8e-3, 0, 0), 1e-3, 2500, 0);
+  p.id = {2, 0, 1};  // storage order disagrees with id order: particle 1 (id 0) lists both pairs
+  NeighborList nl;
+  nl.configure(0.5e-3, 0, 3, 1, 0b101u);  // components 0 and 2 odd, 1 even
+  nl.set_inner_margin(0.5e-3);
+  nl.build(p);
+  ASSERT_EQ(nl.pairs(), 2u);
+  const auto& off = nl.offsets();
+  ASSERT_EQ(off[1] - off[0], 0u);  // particle 0 has the largest id: it lists nothing
+  ASSERT_EQ(off[2] - off[1], 2u);  // particle 1 (id 0) lists both pairs
+  nl.build_inner(p);
+  const std::uint32_t* ioff = nl.inner_offsets();
+  ASSERT_EQ(ioff[1] - ioff[0], 1u);  // row 0 holds pair (0, 1), stored the other way round
+  ASSERT_EQ(ioff[2] - ioff[1], 1u);  // row 1 holds pair (1, 2)
+  ASSERT_EQ(ioff[3] - ioff[2], 0u);
+  for (long i = 0; i < 3; ++i)
+    for (std::uint32_t m = ioff[i]; m < ioff[i + 1]; ++m) EXPECT_GT(long(nl.inner_pairs()[m].j), i);
+  nl.mark_pool_dirty();
+  NeighborList::InnerPair& e = nl.inner_pairs()[ioff[0]];
+  double* h = nl.pool() + std::size_t(nl.touch(e)) * 3;
+  h[0] = 1.5;
+  h[1] = 4.0;
+  h[2] = -2.0;
+  // the list's pair (1, 0), found by its partner (rows are sorted by the partner's id)
+  const NeighborList& cnl = nl;
+  const std::size_t k01 = cnl.partners()[off[1]] == 0 ? off[1] : off[1] + 1;
+  EXPECT_EQ(cnl.history(k01)[0], -1.5);
+  EXPECT_EQ(cnl.history(k01)[1], 4.0);
+  EXPECT_EQ(cnl.history(k01)[2], 2.0);
+  nl.build_inner(p);  // a new pool: the history the inner row's way round again
+  NeighborList::InnerPair& e2 = nl.inner_pairs()[nl.inner_offsets()[0]];
+  nl.mark_pool_dirty();
+  h = nl.pool() + std::size_t(nl.touch(e2)) * 3;
+  EXPECT_EQ(h[0], 1.5);
+  EXPECT_EQ(h[1], 4.0);
+  EXPECT_EQ(h[2], -2.0);
 }
 
 }  // namespace

@@ -48,6 +48,12 @@ ContactModel::ContactModel(const ContactModelSpec& spec) : spec_(spec) {
   layout_.adhesion = place(rows[4]->history);
   layout_.bond = place(rows[5]->history);
   layout_.stride = off;
+  if (off > 32) throw std::logic_error("contact history: more than 32 doubles per contact");
+  auto odd = [this](int at, int size) {
+    for (int c = 0; c < size && at >= 0; ++c) layout_.odd |= 1u << (at + c);
+  };
+  odd(layout_.tangential, rows[2]->history);
+  odd(layout_.rolling, rows[3]->history);
 }
 
 void ContactModel::prepare(const MaterialTable& materials) {

@@ -4,6 +4,7 @@
 // refactored GRANULAR package. The same composition serves particle-particle and particle-wall
 // contacts. Each sub-model is one row of the registry (registry.cpp): its slot, its name, the
 // interaction parameters it reads and the per-contact history it needs.
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -64,6 +65,10 @@ struct PairCoeffs {
 struct HistoryLayout {
   int normal = -1, tangential = -1, rolling = -1, adhesion = -1, bond = -1;
   int stride = 0;
+  // Bit c set: component c changes sign when the pair's two particles swap roles (the tangential
+  // and rolling histories are vectors of the pair's relative motion; the normal and adhesion
+  // ones are scalars), so a list may store a pair either way round (neighbor/neighbor_list.hpp).
+  std::uint32_t odd = 0;
 };
 
 class ContactModel {

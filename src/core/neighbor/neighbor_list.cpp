@@ -9,11 +9,13 @@
 
 namespace regolith {
 
-void NeighborList::configure(double skin, double gap, int history_stride, int threads) {
+void NeighborList::configure(double skin, double gap, int history_stride, int threads, std::uint32_t odd_history) {
   if (!(skin > 0)) throw std::invalid_argument("neighbor.skin: must be > 0");
+  if (history_stride < 0 || history_stride > 32) throw std::invalid_argument("neighbor: history stride outside [0, 32]");
   skin_ = skin;
   gap_ = std::max(gap, 0.0);
   stride_ = history_stride;
+  odd_ = odd_history;
   threads_ = std::max(threads, 1);
   x_build_.clear();
   inner_valid_ = false;
@@ -29,12 +31,12 @@ void NeighborList::flush_pool() const {
 #pragma omp parallel for num_threads(threads_) schedule(static)
   for (long s = 0; s < used; ++s) {
     const std::uint32_t key = pool_key_[std::size_t(s)];
-    const std::size_t k = key & ~kKeyZero;
+    const std::size_t k = key & kIndexMask;
     if (key & kKeyZero) {
       std::fill_n(history_.data() + k * st, st, 0.0);
       active_[k] = 0;
     } else {
-      std::copy_n(pool + std::size_t(s) * st, st, history_.data() + k * st);
+      copy_history(pool + std::size_t(s) * st, history_.data() + k * st, key & kKeyFlip);
       active_[k] = 1;
     }
   }
@@ -57,51 +59,78 @@ double NeighborList::inner_rebuild_distance2() const {
 }
 
 std::size_t NeighborList::inner_size() const {
-  std::size_t s = 0;
-  if (inner_valid_)
-    for (std::uint32_t c : inner_count_) s += c;
-  return s;
+  return inner_valid_ && !inner_offset_.empty() ? inner_offset_.back() : 0;
 }
 
 void NeighborList::build_inner(const Particles& p) {
   const std::size_t n = p.size();
   if (offset_.size() != n + 1) throw std::logic_error("neighbor: inner list before the list");
+  if (partner_.size() > kIndexMask) throw std::length_error("neighbor: too many pairs for the inner list");
   flush_pool();
-  inner_.resize(partner_.size());
-  inner_count_.resize(n);
+  const std::size_t np = partner_.size();
+  inner_.resize(np);
+  inner_mark_.resize(np);
+  inner_offset_.assign(n + 1, 0);
+  inner_cursor_.resize(n + 1);
   row_slots_.resize(n + 1);
   x_inner_ = p.x;
   const double margin = inner_margin();
   const bool all = margin >= skin_;
   const long ln = long(n);
   const std::size_t st = std::size_t(stride_);
+  std::uint32_t* const own = inner_cursor_.data();  // pairs each row keeps of its own list row
+  // which list pairs are near enough; a far pair's contact is over (clear it as the force loop
+  // would); count each row's own pairs (partner ahead) and, atomically, the pairs it receives
+  // from rows ahead (a count, so the same whatever the order)
 #pragma omp parallel for num_threads(threads_) schedule(static)
   for (long li = 0; li < ln; ++li) {
     const std::size_t i = std::size_t(li);
     const Vec3 xi = p.x[i];
     const double ri = p.radius[i] + gap_ + margin;
-    std::uint32_t m = 0, live = 0;
-    InnerPair* row = inner_.data() + offset_[i];
+    std::uint32_t m = 0;
     for (std::uint32_t k = offset_[i]; k < offset_[i + 1]; ++k) {
       const std::uint32_t j = partner_[k];
       const double cut = ri + p.radius[j];
-      if (all || (p.x[j] - xi).squaredNorm() < cut * cut) {
-        row[m++] = {k | kUnslotted, j};
-        live += active_[k];
-      } else if (active_[k]) {  // apart by more than the reach: the contact is over
+      const bool near = all || (p.x[j] - xi).squaredNorm() < cut * cut;
+      inner_mark_[k] = near;
+      if (near) {
+        if (j > i) ++m;
+        else __atomic_fetch_add(&inner_offset_[j + 1], 1u, __ATOMIC_RELAXED);
+      } else if (active_[k]) {
         std::fill_n(history_.data() + k * st, st, 0.0);
         active_[k] = 0;
       }
     }
-    inner_count_[i] = m;
-    row_slots_[i + 1] = live;
+    own[i] = m;
   }
+  for (std::size_t i = 0; i < n; ++i) inner_offset_[i + 1] += inner_offset_[i] + own[i];
+  if (inner_offset_[n] >= kHeldZero) throw std::length_error("neighbor: too many pairs for the history pool");
+  // each row's own pairs first, in list order
+#pragma omp parallel for num_threads(threads_) schedule(static)
+  for (long li = 0; li < ln; ++li) {
+    const std::size_t i = std::size_t(li);
+    InnerPair* row = inner_.data() + inner_offset_[i];
+    for (std::uint32_t k = offset_[i]; k < offset_[i + 1]; ++k)
+      if (inner_mark_[k] && partner_[k] > i) *row++ = {k | kUnslotted, partner_[k]};
+    own[i] = std::uint32_t(row - inner_.data());
+  }
+  // then the pairs received from the rows ahead, by ascending row (one ordered pass)
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::uint32_t k = offset_[i]; k < offset_[i + 1]; ++k) {
+      const std::uint32_t j = partner_[k];
+      if (inner_mark_[k] && j < i) inner_[own[j]++] = {k | kUnslotted | kFlipped, std::uint32_t(i)};
+    }
   // the pool: the pairs with history first, in sweep order; room for every other inner pair
+#pragma omp parallel for num_threads(threads_) schedule(static)
+  for (long li = 0; li < ln; ++li) {
+    std::uint32_t live = 0;
+    for (std::uint32_t m = inner_offset_[li]; m < inner_offset_[li + 1]; ++m)
+      live += active_[inner_[m].ref & kIndexMask];
+    row_slots_[std::size_t(li) + 1] = live;
+  }
   row_slots_[0] = 0;
   for (std::size_t i = 0; i < n; ++i) row_slots_[i + 1] += row_slots_[i];
-  std::size_t total = 0;
-  for (std::uint32_t c : inner_count_) total += c;
-  if (total >= kHeldZero) throw std::length_error("neighbor: too many pairs for the history pool");
+  const std::size_t total = inner_offset_[n];
   if (pool_capacity_ < total * st || !pool_) {
     pool_capacity_ = std::max<std::size_t>(total * st + total * st / 4, 64);
     pool_.reset(new double[pool_capacity_]);  // uninitialised: slots are written when handed out
@@ -110,15 +139,14 @@ void NeighborList::build_inner(const Particles& p) {
   double* const pool = pool_.get();
 #pragma omp parallel for num_threads(threads_) schedule(static)
   for (long li = 0; li < ln; ++li) {
-    const std::size_t i = std::size_t(li);
-    std::uint32_t s = row_slots_[i];
-    InnerPair* row = inner_.data() + offset_[i];
-    for (std::uint32_t m = 0; m < inner_count_[i]; ++m) {
-      const std::uint32_t k = row[m].ref & ~kUnslotted;
+    std::uint32_t s = row_slots_[std::size_t(li)];
+    for (std::uint32_t m = inner_offset_[li]; m < inner_offset_[li + 1]; ++m) {
+      InnerPair& e = inner_[m];
+      const std::uint32_t k = e.ref & kIndexMask, flip = e.ref & kFlipped;
       if (!active_[k]) continue;
-      std::copy_n(history_.data() + std::size_t(k) * st, st, pool + std::size_t(s) * st);
-      pool_key_[s] = k;
-      row[m].ref = s++;
+      copy_history(history_.data() + std::size_t(k) * st, pool + std::size_t(s) * st, flip);
+      pool_key_[s] = k | flip;
+      e.ref = s++;
     }
   }
   pool_used_ = row_slots_[n];
@@ -360,7 +388,7 @@ void NeighborList::permute(const std::vector<std::uint32_t>& order) {
 std::size_t NeighborList::memory_bytes() const {
   return x_build_.capacity() * sizeof(Vec3) + offset_.capacity() * 4 + partner_.capacity() * 4 +
          history_.capacity() * 8 + active_.capacity() + inner_.capacity() * sizeof(InnerPair) +
-         inner_count_.capacity() * 4 + x_inner_.capacity() * sizeof(Vec3) + pool_capacity_ * 8 +
+         (inner_offset_.capacity() + inner_cursor_.capacity()) * 4 + inner_mark_.capacity() + x_inner_.capacity() * sizeof(Vec3) + pool_capacity_ * 8 +
          (pool_key_.capacity() + row_slots_.capacity()) * 4 + (cell_start_.capacity() + cell_items_.capacity() + cell_of_.capacity()) * 4;
 }
 

@@ -15,8 +15,10 @@ namespace regolith {
 
 class NeighborList {
  public:
-  // skin: extra distance kept in the list; gap: largest interacting surface gap (adhesion).
-  void configure(double skin, double gap, int history_stride, int threads);
+  // skin: extra distance kept in the list; gap: largest interacting surface gap (adhesion);
+  // odd_history: the history components that change sign when a pair's particles swap roles
+  // (HistoryLayout::odd), for the inner list, which stores each pair in the row of its lower index.
+  void configure(double skin, double gap, int history_stride, int threads, std::uint32_t odd_history = 0);
   // Rebuilds when any particle moved more than skin/2 since the last build. Returns true if it did.
   bool update(const Particles& p, bool force = false);
   void build(const Particles& p);
@@ -57,7 +59,15 @@ class NeighborList {
   // force loop visits only these. It is rebuilt when a particle moved more than margin/2 since
   // (or the list changed); a pair left out cannot touch before that, and its history is cleared
   // when it is left out, exactly as the force loop would clear it. Derived state only: results
-  // do not depend on when it was built. Row i: entries [offsets()[i], offsets()[i] + count[i]).
+  // do not depend on when it was built. Row i: entries [inner_offsets()[i], inner_offsets()[i+1]).
+  //
+  // Unlike the list, the inner list stores each pair in the row of its lower storage index, so
+  // every partner lies ahead of its row: once the force loop has passed row i, particle i's
+  // forces are complete (the fused step kicks it right behind the sweep instead of a window
+  // later). A row holds first its own list pairs with a partner ahead (list order), then the
+  // pairs that rows ahead list with it, by ascending row; both orders are independent of when the
+  // inner list was built, so the force sums are too. A pair stored the other way round from the
+  // list keeps its history in the pool with the odd components negated.
   //
   // While the inner list lives, the history of its pairs lives in a pool of slots, packed in
   // sweep order at build_inner (the pairs then in contact first, new contacts appended), so that
@@ -66,11 +76,13 @@ class NeighborList {
   // pool back (flush_pool), so the list's own history stays the one exact record.
   struct InnerPair {
     // ref: a pool slot s (live history), s | kHeldZero (the pair holds slot s, history zero), or
-    // kUnslotted | index into the list (no slot; history zero)
+    // kUnslotted | [kFlipped] | index into the list (no slot; history zero)
     std::uint32_t ref, j;
   };
   static constexpr std::uint32_t kUnslotted = 0x80000000u, kHeldZero = 0x40000000u;
   static constexpr std::uint32_t kFlags = kUnslotted | kHeldZero;
+  // In an unslotted ref and in a pool key: the inner row is the list pair's partner.
+  static constexpr std::uint32_t kFlipped = 0x40000000u, kIndexMask = 0x3fffffffu;
   // The force loop's side of the pool. touch(e): the pair touches; returns its slot (a pair
   // without live history gets one, history zero). release(e): the pair separated; its history
   // is forgotten (it keeps its slot for a later touch). One slot per inner pair at most, so the
@@ -82,7 +94,7 @@ class NeighborList {
     std::uint32_t s;
     if (r & kUnslotted) {
       s = __atomic_fetch_add(&pool_used_, 1u, __ATOMIC_RELAXED);
-      pool_key_[s] = r & ~kUnslotted;
+      pool_key_[s] = r & ~kUnslotted;  // the list index and kFlipped (= kKeyFlip)
     } else {
       s = r & ~kHeldZero;
       pool_key_[s] &= ~kKeyZero;
@@ -107,7 +119,7 @@ class NeighborList {
   const std::vector<Vec3>& inner_positions() const { return x_inner_; }
   double inner_rebuild_distance2() const;
   InnerPair* inner_pairs() { return inner_.data(); }
-  const std::uint32_t* inner_counts() const { return inner_count_.data(); }
+  const std::uint32_t* inner_offsets() const { return inner_offset_.data(); }
   std::uint64_t inner_builds() const { return inner_builds_; }
   std::size_t inner_size() const;
 
@@ -139,6 +151,7 @@ class NeighborList {
   }
   double skin_ = 0, gap_ = 0;
   int stride_ = 0, threads_ = 1;
+  std::uint32_t odd_ = 0;  // history components negated for a pair stored the other way round
   std::vector<Vec3> x_build_;
   std::vector<std::uint32_t> offset_, partner_;
   mutable std::vector<double> history_;
@@ -149,7 +162,9 @@ class NeighborList {
   double inner_margin_ = 0;
   bool inner_valid_ = false;
   std::vector<InnerPair> inner_;
-  std::vector<std::uint32_t> inner_count_;
+  std::vector<std::uint32_t> inner_offset_;
+  std::vector<std::uint8_t> inner_mark_;     // scratch: 1 per list pair kept in the inner list
+  std::vector<std::uint32_t> inner_cursor_;  // scratch: fill position per row
   std::vector<Vec3> x_inner_;
   std::uint64_t inner_builds_ = 0;
   // history pool of the inner list: slots x stride doubles (uninitialised beyond pool_used_),
@@ -160,6 +175,11 @@ class NeighborList {
   std::vector<std::uint32_t> pool_key_;
   std::uint32_t pool_used_ = 0;
   static constexpr std::uint32_t kKeyZero = 0x80000000u;  // pool_key_ flag: the slot's history is zero
+  static constexpr std::uint32_t kKeyFlip = kFlipped;     // pool_key_ flag: the pair is stored flipped
+  // copies a history block, negating the odd components when flip (an exact operation)
+  void copy_history(const double* from, double* to, bool flip) const {
+    for (int c = 0; c < stride_; ++c) to[c] = flip && (odd_ >> c & 1u) ? -from[c] : from[c];
+  }
   mutable bool pool_dirty_ = false;
   std::vector<std::uint32_t> row_slots_;  // scratch: pool slots per row at build_inner
 };

@@ -95,7 +95,7 @@ void World::initialise() {
   const double skin = settings_.skin > 0 ? settings_.skin : 0.5 * rmax;
   if (!(skin > 0)) throw std::invalid_argument("skin: must be > 0");
   gap_ = model_.max_interaction_gap(rmax);
-  nlist_.configure(skin, gap_, model_.layout().stride, settings_.threads);
+  nlist_.configure(skin, gap_, model_.layout().stride, settings_.threads, model_.layout().odd);
   nlist_.build(p_);
   initialised_ = true;
   refresh_packed();  // the first forces see the current velocities
@@ -228,14 +228,15 @@ void World::prepare_partition() {
   if (T > 1) {
     constexpr double kParticle = 25, kListed = 2, kTouching = 30, kWallContact = 150;
     const std::vector<std::uint8_t>& act = nlist_.active_flags();
+    // a pair costs in the row that evaluates it: its lower index (the inner list's orientation)
     std::vector<double> cost(std::size_t(n) + 1, 0.0);
+    const bool flags = act.size() == part.size();
     for (long i = 0; i < n; ++i) {
-      double c = kParticle + kListed * double(off[i + 1] - off[i]);
-      if (act.size() == part.size())
-        for (std::uint32_t k = off[i]; k < off[i + 1]; ++k) c += kTouching * act[k];
-      c += kWallContact * double(wall_hist_[std::size_t(i)].size());
-      cost[std::size_t(i) + 1] = cost[std::size_t(i)] + c;
+      cost[std::size_t(i) + 1] += kParticle + kWallContact * double(wall_hist_[std::size_t(i)].size());
+      for (std::uint32_t k = off[i]; k < off[i + 1]; ++k)
+        cost[std::size_t(std::min<long>(i, long(part[k]))) + 1] += kListed + (flags ? kTouching * act[k] : 0.0);
     }
+    for (long i = 0; i < n; ++i) cost[std::size_t(i) + 1] += cost[std::size_t(i)];
     for (int t = 1; t < T; ++t) {
       const double target = cost[std::size_t(n)] * t / T;
       row_bounds_[t] = long(std::lower_bound(cost.begin() + row_bounds_[t - 1], cost.end(), target) - cost.begin());
@@ -262,23 +263,42 @@ void World::derive_partition_windows() {
   const auto& part = nlist_.partners();
   tbuf_.resize(T);
   long window = 0;
+  // A pair is evaluated in the row of its lower index (the inner list's orientation), so a
+  // thread buffers the partners ahead of its range that its rows reach; a thread's scan of its
+  // own list rows also finds pairs that a lower thread evaluates (a partner behind the row).
+  std::vector<long> reach_lo(std::size_t(T), n), reach_hi(std::size_t(T), -1);
 #pragma omp parallel num_threads(T)
   {
     const int tid = omp_get_thread_num();
     const long lo = row_bounds_[tid], hi = row_bounds_[tid + 1];
-    long a = n, b = -1, reach = 0;
+    std::vector<long> a(std::size_t(T), n), b(std::size_t(T), -1);
+    long reach = 0;
     for (long i = lo; i < hi; ++i)
       for (std::uint32_t k = off[i]; k < off[i + 1]; ++k) {
         const long j = long(part[k]);
-        reach = std::max(reach, j > i ? j - i : i - j);
-        if (T > 1 && (j < lo || j >= hi)) {
-          a = std::min(a, j);
-          b = std::max(b, j);
+        const long row = std::min(i, j), partner = std::max(i, j);
+        reach = std::max(reach, partner - row);
+        if (T == 1) continue;
+        const int owner = row >= lo ? tid
+                                    : int(std::upper_bound(row_bounds_.begin(), row_bounds_.end(), row) -
+                                          row_bounds_.begin()) - 1;
+        if (partner >= row_bounds_[owner + 1]) {
+          a[std::size_t(owner)] = std::min(a[std::size_t(owner)], partner);
+          b[std::size_t(owner)] = std::max(b[std::size_t(owner)], partner);
         }
       }
 #pragma omp critical(regolith_window)
-    window = std::max(window, reach);
-    ThreadBuffer& tb = tbuf_[tid];
+    {
+      window = std::max(window, reach);
+      for (int u = 0; u < T; ++u) {
+        reach_lo[std::size_t(u)] = std::min(reach_lo[std::size_t(u)], a[std::size_t(u)]);
+        reach_hi[std::size_t(u)] = std::max(reach_hi[std::size_t(u)], b[std::size_t(u)]);
+      }
+    }
+  }
+  for (int t = 0; t < T; ++t) {
+    ThreadBuffer& tb = tbuf_[t];
+    const long a = reach_lo[std::size_t(t)], b = reach_hi[std::size_t(t)];
     tb.lo = b >= a ? a : 0;
     tb.hi = b >= a ? b + 1 : 0;
     tb.f.resize(std::size_t(tb.hi - tb.lo));
@@ -306,7 +326,6 @@ void World::derive_partition_windows() {
 
 template <class Law>
 std::size_t World::pair_rows(const Law& law, long lo, long hi, long own_lo, long own_hi, int tid) {
-  const std::uint32_t* off = nlist_.offsets().data();
   NeighborList& nl = nlist_;
   double* const pool = nl.pool();
   const std::size_t stride = std::size_t(nlist_.stride());
@@ -320,15 +339,15 @@ std::size_t World::pair_rows(const Law& law, long lo, long hi, long own_lo, long
   std::size_t touching = 0;
   PairOut o;
   NeighborList::InnerPair* const inner = nlist_.inner_pairs();
-  const std::uint32_t* count = nlist_.inner_counts();
+  const std::uint32_t* const ioff = nlist_.inner_offsets();
   for (long li = lo; li < hi; ++li) {
     const std::size_t i = std::size_t(li);
     const PosRad pi = pos[i];
     const Kin& ki = kin[i];
     double fi[3] = {0, 0, 0}, ti[3] = {0, 0, 0};
     int ci = 0;
-    NeighborList::InnerPair* e = inner + off[i];
-    NeighborList::InnerPair* const eend = e + count[i];
+    NeighborList::InnerPair* e = inner + ioff[i];
+    NeighborList::InnerPair* const eend = inner + ioff[i + 1];
     for (; e != eend; ++e) {
       const std::size_t j = e->j;
       const PosRad& pj = pos[j];
@@ -456,7 +475,6 @@ template <bool Rolling>
 std::size_t World::pair_rows_batched(long lo, long hi, long own_lo, long own_hi, int tid) {
   constexpr int kCap = HertzMindlinBatch::kCapacity;
   static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 must be three packed doubles");
-  const std::uint32_t* const off = nlist_.offsets().data();
   NeighborList& nl = nlist_;
   double* const pool = nl.pool();
   const std::size_t stride = std::size_t(nlist_.stride());
@@ -474,17 +492,51 @@ std::size_t World::pair_rows_batched(long lo, long hi, long own_lo, long own_hi,
                        std::size_t(own_hi - own_lo), std::size_t(tb.lo)};
   static thread_local HertzMindlinBatch batch;
   HertzMindlinBatch& b = batch;
-  std::uint32_t bi[kCap], bj[kCap], bk[kCap];
+  std::uint32_t bi[kCap], bj[kCap], bk[kCap], bs[kCap];
   int nb = 0;
   std::size_t touching = 0;
-  const std::uint32_t* const count = nlist_.inner_counts();
+  const std::uint32_t* const ioff = nlist_.inner_offsets();
+  const NeighborList::InnerPair* const inner_end = inner + ioff[nlist_.offsets().size() - 1];
+  // The partners' kinematics and history are gathered when the batch is full, not when a pair
+  // is found touching: the screen prefetches them, so that their cache misses overlap with the
+  // rest of the screening instead of stalling it one pair at a time.
+  auto flush = [&] {
+    for (int l = 0; l < nb; ++l) {
+      const Kin& ki = kin[bi[l]];
+      const Kin& kj = kin[bj[l]];
+      const double ri = b.ri[l], rj = b.rj[l];
+      const double* h = pool + std::size_t(bs[l]) * stride;
+      b.mi[l] = ki.m;
+      b.mj[l] = kj.m;
+      b.dvx[l] = ki.v[0] - kj.v[0];
+      b.dvy[l] = ki.v[1] - kj.v[1];
+      b.dvz[l] = ki.v[2] - kj.v[2];
+      b.cwx[l] = ri * ki.w[0] + rj * kj.w[0];
+      b.cwy[l] = ri * ki.w[1] + rj * kj.w[1];
+      b.cwz[l] = ri * ki.w[2] + rj * kj.w[2];
+      b.dwx[l] = ki.w[0] - kj.w[0];
+      b.dwy[l] = ki.w[1] - kj.w[1];
+      b.dwz[l] = ki.w[2] - kj.w[2];
+      b.htx[l] = h[lt];
+      b.hty[l] = h[lt + 1];
+      b.htz[l] = h[lt + 2];
+      if (rolling) {
+        b.hrx[l] = h[lr];
+        b.hry[l] = h[lr + 1];
+        b.hrz[l] = h[lr + 2];
+      }
+    }
+    touching += evaluate_batch<Rolling>(c, dt, b, bi, bj, bk, nb, sink);
+    nb = 0;
+  };
+  constexpr long kAhead = 16;  // inner pairs ahead whose partner position is prefetched
   for (long li = lo; li < hi; ++li) {
     const std::size_t i = std::size_t(li);
     const PosRad pi = pos[i];
-    const Kin& ki = kin[i];
-    NeighborList::InnerPair* e = inner + off[i];
-    NeighborList::InnerPair* const eend = e + count[i];
+    NeighborList::InnerPair* e = inner + ioff[i];
+    NeighborList::InnerPair* const eend = inner + ioff[i + 1];
     for (; e != eend; ++e) {
+      if (e + kAhead < inner_end) __builtin_prefetch(pos + e[kAhead].j);
       const std::size_t j = e->j;
       const PosRad& pj = pos[j];
       const double dx = pi.x - pj.x, dy = pi.y - pj.y, dz = pi.z - pj.z;
@@ -494,43 +546,23 @@ std::size_t World::pair_rows_batched(long lo, long hi, long own_lo, long own_hi,
         nl.release(*e);
         continue;
       }
-      const Kin& kj = kin[j];
-      const double* h = pool + std::size_t(nl.touch(*e)) * stride;
+      const std::uint32_t slot = nl.touch(*e);
+      __builtin_prefetch(kin + j);
+      __builtin_prefetch(pool + std::size_t(slot) * stride);
       b.dx[nb] = dx;
       b.dy[nb] = dy;
       b.dz[nb] = dz;
       b.d2[nb] = dist2;
       b.ri[nb] = pi.r;
       b.rj[nb] = pj.r;
-      b.mi[nb] = ki.m;
-      b.mj[nb] = kj.m;
-      b.dvx[nb] = ki.v[0] - kj.v[0];
-      b.dvy[nb] = ki.v[1] - kj.v[1];
-      b.dvz[nb] = ki.v[2] - kj.v[2];
-      b.cwx[nb] = pi.r * ki.w[0] + pj.r * kj.w[0];
-      b.cwy[nb] = pi.r * ki.w[1] + pj.r * kj.w[1];
-      b.cwz[nb] = pi.r * ki.w[2] + pj.r * kj.w[2];
-      b.dwx[nb] = ki.w[0] - kj.w[0];
-      b.dwy[nb] = ki.w[1] - kj.w[1];
-      b.dwz[nb] = ki.w[2] - kj.w[2];
-      b.htx[nb] = h[lt];
-      b.hty[nb] = h[lt + 1];
-      b.htz[nb] = h[lt + 2];
-      if (rolling) {
-        b.hrx[nb] = h[lr];
-        b.hry[nb] = h[lr + 1];
-        b.hrz[nb] = h[lr + 2];
-      }
       bi[nb] = std::uint32_t(i);
       bj[nb] = std::uint32_t(j);
       bk[nb] = std::uint32_t(e - inner);
-      if (++nb == kCap) {
-        touching += evaluate_batch<Rolling>(c, dt, b, bi, bj, bk, nb, sink);
-        nb = 0;
-      }
+      bs[nb] = slot;
+      if (++nb == kCap) flush();
     }
   }
-  if (nb) touching += evaluate_batch<Rolling>(c, dt, b, bi, bj, bk, nb, sink);
+  if (nb) flush();
   return touching;
 }
 
@@ -705,10 +737,11 @@ inline void World::kick_rows(long lo, long hi, bool predict, int& flagged, int& 
 // (T > 1) the other threads' contributions to its particles, then the walls, then kicks.
 //
 // The fused pass (fused = true, from step()) also drifts: each thread sweeps its rows in blocks,
-// drifting ahead of the block by the list's window (the largest |j - i| of a pair), evaluating
-// the block's pairs, and kicking (walls first) the particles that lie a window behind it, whose
-// every pair is done. Each particle is thus drifted, paired and kicked while its data is still
-// in cache, instead of three sweeps over all arrays. The rows that other threads' pairs reach
+// drifting ahead of the block by the list's window (the largest j - i of a pair), evaluating the
+// block's pairs, and kicking (walls first) the block's particles, whose every pair is then done:
+// the inner list evaluates a pair in the row of its lower index, so no later row reaches back.
+// Each particle is thus drifted, paired and kicked while its data is still in cache, instead of
+// three sweeps over all arrays. The rows that other threads' pairs reach
 // (zones, at the ends of a thread's range; derive_partition_windows) are drifted before a
 // barrier and kicked after the buffers are reduced. Per particle the operations and their order are
 // those of the unfused pass (which visits the walls of a thread's interior before its zones for
@@ -808,7 +841,7 @@ void World::compute_forces(bool kick, bool fused) {
           drifted = d;
         }
         pairs(b0, b1);
-        const long k = std::min(b1 - W, zh);
+        const long k = std::min(b1, zh);  // every pair of a row lies at or ahead of it
         if (k > kicked) {
           finish(kicked, k);
           kicked = k;
