@@ -460,6 +460,39 @@ TEST(EngineMachinery, InnerListStoresEachPairAtItsLowerIndex) {
   EXPECT_EQ(h[0], 1.5);
   EXPECT_EQ(h[1], 4.0);
   EXPECT_EQ(h[2], -2.0);
+  // A spatial sort swaps particles 0 and 1 in storage: the pair's lower index is now the sphere
+  // of id 0, the list's own row, so the pool holds the list's record as it is: the history seen
+  // from that sphere, the odd components turned round from what the sphere of id 2 saw.
+  std::swap(p.x[0], p.x[1]);
+  std::swap(p.id[0], p.id[1]);
+  nl.permute({1, 0, 2});
+  nl.build_inner(p);
+  const std::uint32_t* joff = nl.inner_offsets();
+  ASSERT_EQ(joff[1] - joff[0], 2u);  // index 0 (id 0) now evaluates both of its pairs
+  std::size_t m01 = joff[0];
+  while (nl.inner_pairs()[m01].j != 1) ++m01;
+  nl.mark_pool_dirty();
+  h = nl.pool() + std::size_t(nl.touch(nl.inner_pairs()[m01])) * 3;
+  EXPECT_EQ(h[0], -1.5);
+  EXPECT_EQ(h[1], 4.0);
+  EXPECT_EQ(h[2], 2.0);
+}
+
+// Which history components turn round with the pair: the tangential and rolling vectors, not the
+// hysteretic normal law's overlap and force or the JKR neck flag.
+TEST(EngineMachinery, OddHistoryIsTheTangentialAndRollingVectors) {
+  ContactModelSpec spec;
+  spec.normal = "hysteretic_linear";
+  spec.tangential = "linear_coulomb";
+  spec.rolling = "linear_spring_limit";
+  const HistoryLayout l = ContactModel(spec).layout();
+  ASSERT_EQ(l.stride, 8);
+  EXPECT_EQ(l.odd, 0b11111100u);  // [overlap, force | tangential xyz | rolling xyz]
+  ContactModelSpec jkr;
+  jkr.adhesion = "jkr";
+  const HistoryLayout k = ContactModel(jkr).layout();  // hertz + mindlin_history + jkr
+  ASSERT_EQ(k.stride, 4);
+  EXPECT_EQ(k.odd, 0b0111u);
 }
 
 }  // namespace
