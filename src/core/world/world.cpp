@@ -490,8 +490,7 @@ std::size_t World::pair_rows_batched(long lo, long hi, long own_lo, long own_hi,
                        p_.contacts.data(), tb.f.empty() ? nullptr : tb.f.data()->data(),
                        tb.t.empty() ? nullptr : tb.t.data()->data(), tb.c.data(), std::size_t(own_lo),
                        std::size_t(own_hi - own_lo), std::size_t(tb.lo)};
-  static thread_local HertzMindlinBatch batch;
-  HertzMindlinBatch& b = batch;
+  HertzMindlinBatch& b = batches_[std::size_t(tid)];  // (a member, not thread_local: no TLS lookups)
   std::uint32_t bi[kCap], bj[kCap], bk[kCap], bs[kCap];
   int nb = 0;
   std::size_t touching = 0;
@@ -783,6 +782,7 @@ void World::compute_forces(bool kick, bool fused) {
   const bool predict = kick && !bodies_ && hooks_.empty() && nlist_.build_positions().size() == std::size_t(n) &&
                        nlist_.inner_positions().size() == std::size_t(n);
   const long W = window_;
+  if (fast && batches_.size() < std::size_t(T)) batches_.resize(std::size_t(T));
   std::size_t touching = 0;
   int flagged = 0, next_build = 0, next_inner = 0, moved = 0, moved_inner = 0;
   const bool preset = forces_preset_ || fused;

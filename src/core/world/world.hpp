@@ -213,6 +213,7 @@ class World {
   long window_ = 0;                       // largest |j - i| of a listed pair (i, j)
   std::vector<long> zones_;               // thread t's interior rows: [zones_[2t], zones_[2t+1])
   std::vector<ThreadBuffer> tbuf_;
+  std::vector<HertzMindlinBatch> batches_;  // per thread, for pair_rows_batched
   std::uint64_t partition_builds_ = ~std::uint64_t(0);
   std::vector<Vec3> wall_f_, wall_t_;     // per thread x wall loads
   std::uint64_t reorders_ = 0;
