@@ -306,8 +306,9 @@ void World::derive_partition_windows() {
     tb.c.resize(std::size_t(tb.hi - tb.lo));
   }
   window_ = window;
-  // zones of each thread: the rows that other threads' pairs reach (read and add to), at either
-  // end of its range; the rest, the interior, only its own pairs touch
+  // zones of each thread: the rows that other threads' pairs reach (read and add to): with every
+  // pair evaluated at its lower index, only at the low end of its range; the rest, the interior,
+  // only its own pairs touch
   zones_.assign(2 * std::size_t(T), 0);
   for (int t = 0; t < T; ++t) {
     const long lo = row_bounds_[t], hi = row_bounds_[t + 1];
@@ -741,7 +742,7 @@ inline void World::kick_rows(long lo, long hi, bool predict, int& flagged, int& 
 // the inner list evaluates a pair in the row of its lower index, so no later row reaches back.
 // Each particle is thus drifted, paired and kicked while its data is still in cache, instead of
 // three sweeps over all arrays. The rows that other threads' pairs reach
-// (zones, at the ends of a thread's range; derive_partition_windows) are drifted before a
+// (zones, at the low end of a thread's range; derive_partition_windows) are drifted before a
 // barrier and kicked after the buffers are reduced. Per particle the operations and their order are
 // those of the unfused pass (which visits the walls of a thread's interior before its zones for
 // that reason), so the two give the same bits and either may be taken at any step.
