@@ -1,8 +1,10 @@
 #!/bin/bash
 # Cost per particle-step of regolith against N and threads:
 #   bench/scaling.sh [REPEATS] [N list] [thread list]   (defaults: 3, "5000 20000 80000", "1 2")
-# Best-of and median of REPEATS runs of the reference problem (columns settled once and cached;
-# the N = 80000 column takes a while to settle the first time).
+# Best-of and median of REPEATS runs of the reference problem, the sizes in turn within each
+# repeat (this VM's speed drifts over minutes: the drift then hits every size alike), and each
+# median's cost relative to the smallest N's (columns settled once and cached; the N = 80000
+# column takes a while to settle the first time).
 set -eo pipefail
 R=${1:-3} NS=${2:-"5000 20000 80000"} TS=${3:-"1 2"}
 here=$(cd "$(dirname "$0")" && pwd)
@@ -29,8 +31,10 @@ for line in open(sys.argv[1]):
     f = line.split()
     if f and f[0] == "run":
         runs[(int(f[2]), int(f[4]))].append(float(f[8])); mem[(int(f[2]), int(f[4]))] = f[10]
-print(f"{'N':>6} {'T':>2} | {'ns/particle-step best':>21} {'median':>7} | {'M p-steps/s best':>16} | {'peak B/particle':>15}")
+# the issue's measure: median cost per particle-step relative to the smallest N at the same T
+smallest = {T: st.median(runs[(min(n for n, t in runs if t == T), T)]) for _, T in runs}
+print(f"{'N':>6} {'T':>2} | {'ns/particle-step best':>21} {'median':>7} | {'/ smallest N':>12} | {'M p-steps/s best':>16} | {'peak B/particle':>15}")
 for (N, T), v in sorted(runs.items()):
-    print(f"{N:>6} {T:>2} | {1e9/max(v):21.1f} {1e9/st.median(v):7.1f} | {max(v)/1e6:16.2f} | {mem[(N, T)]:>15}")
+    print(f"{N:>6} {T:>2} | {1e9/max(v):21.1f} {1e9/st.median(v):7.1f} | {smallest[T]/st.median(v):12.2f} | {max(v)/1e6:16.2f} | {mem[(N, T)]:>15}")
 PY
 echo "# raw runs: $res"
