@@ -258,41 +258,55 @@ void NeighborList::build(const Particles& p) {
     }
   };
   const long ln = long(n);
-#pragma omp parallel for num_threads(threads_) schedule(static)
-  for (long i = 0; i < ln; ++i) {
-    std::uint32_t count = 0;
-    visit(std::size_t(i), [&](std::uint32_t) { ++count; });
-    new_offset[i + 1] = count;
-  }
-  for (std::size_t i = 0; i < n; ++i) new_offset[i + 1] += new_offset[i];
-  new_partner.resize(new_offset[n]);
-  const std::size_t npairs = new_offset[n];
-  std::vector<double> new_history(npairs * std::size_t(stride_), 0.0);
-  std::vector<std::uint8_t> new_active(npairs, 0);
-  const bool carry = offset_.size() == n + 1 && stride_ > 0 && active_.size() == partner_.size();
+  // One visit per particle: each thread collects the partners of its rows, in row order, in its
+  // own buffer; once every row's count is known they are copied into place, sorted by partner id
+  // and merged with the old rows.
   const std::uint64_t* id = p.id.data();
   auto before = [id](std::uint32_t a, std::uint32_t b) { return id[a] < id[b] || (id[a] == id[b] && a < b); };
-#pragma omp parallel for num_threads(threads_) schedule(static)
-  for (long i = 0; i < ln; ++i) {
-    std::uint32_t* row = new_partner.data() + new_offset[i];
-    std::uint32_t m = 0;
-    visit(std::size_t(i), [&](std::uint32_t j) { row[m++] = j; });
-    std::sort(row, row + m, before);
-    if (!carry) continue;
-    // Merge with the old row (sorted by partner id too) to carry the history of pairs that stay
-    // listed; only pairs flagged active can hold non-zero history.
-    std::uint32_t a = offset_[i], ae = offset_[i + 1], b = 0;
-    while (a < ae && b < m) {
-      if (!active_[a]) { ++a; continue; }
-      const std::uint32_t pa = partner_[a];
-      if (before(pa, row[b])) ++a;
-      else if (before(row[b], pa)) ++b;
-      else {
-        const std::size_t k = std::size_t(new_offset[i]) + b;
-        std::copy_n(history_.data() + std::size_t(a) * stride_, stride_, new_history.data() + k * stride_);
-        new_active[k] = 1;
-        ++a;
-        ++b;
+  const bool carry = offset_.size() == n + 1 && stride_ > 0 && active_.size() == partner_.size();
+  std::vector<double> new_history;
+  std::vector<std::uint8_t> new_active;
+  found_.resize(std::size_t(threads_));
+#pragma omp parallel num_threads(threads_)
+  {
+    const int tid = omp_get_thread_num(), nt = omp_get_num_threads();
+    const long lo = ln * tid / nt, hi = ln * (tid + 1) / nt;
+    std::vector<std::uint32_t>& buf = found_[std::size_t(tid)];
+    buf.clear();
+    for (long i = lo; i < hi; ++i) {
+      const std::size_t at = buf.size();
+      visit(std::size_t(i), [&](std::uint32_t j) { buf.push_back(j); });
+      new_offset[std::size_t(i) + 1] = std::uint32_t(buf.size() - at);
+    }
+#pragma omp barrier
+#pragma omp single
+    {
+      for (std::size_t i = 0; i < n; ++i) new_offset[i + 1] += new_offset[i];
+      new_partner.resize(new_offset[n]);
+      new_history.assign(std::size_t(new_offset[n]) * std::size_t(stride_), 0.0);
+      new_active.assign(new_offset[n], 0);
+    }
+    std::copy(buf.begin(), buf.end(), new_partner.data() + new_offset[std::size_t(lo)]);
+    for (long i = lo; i < hi; ++i) {
+      std::uint32_t* row = new_partner.data() + new_offset[i];
+      const std::uint32_t m = new_offset[i + 1] - new_offset[i];
+      std::sort(row, row + m, before);
+      if (!carry) continue;
+      // Merge with the old row (sorted by partner id too) to carry the history of pairs that stay
+      // listed; only pairs flagged active can hold non-zero history.
+      std::uint32_t a = offset_[i], ae = offset_[i + 1], b = 0;
+      while (a < ae && b < m) {
+        if (!active_[a]) { ++a; continue; }
+        const std::uint32_t pa = partner_[a];
+        if (before(pa, row[b])) ++a;
+        else if (before(row[b], pa)) ++b;
+        else {
+          const std::size_t k = std::size_t(new_offset[i]) + b;
+          std::copy_n(history_.data() + std::size_t(a) * stride_, stride_, new_history.data() + k * stride_);
+          new_active[k] = 1;
+          ++a;
+          ++b;
+        }
       }
     }
   }
@@ -385,11 +399,18 @@ void NeighborList::permute(const std::vector<std::uint32_t>& order) {
   inner_valid_ = false;
 }
 
+std::size_t NeighborList::found_bytes() const {
+  std::size_t b = 0;
+  for (const auto& f : found_) b += f.capacity() * 4;
+  return b;
+}
+
 std::size_t NeighborList::memory_bytes() const {
   return x_build_.capacity() * sizeof(Vec3) + offset_.capacity() * 4 + partner_.capacity() * 4 +
          history_.capacity() * 8 + active_.capacity() + inner_.capacity() * sizeof(InnerPair) +
          (inner_offset_.capacity() + inner_cursor_.capacity()) * 4 + inner_mark_.capacity() + x_inner_.capacity() * sizeof(Vec3) + pool_capacity_ * 8 +
-         (pool_key_.capacity() + row_slots_.capacity()) * 4 + (cell_start_.capacity() + cell_items_.capacity() + cell_of_.capacity()) * 4;
+         (pool_key_.capacity() + row_slots_.capacity()) * 4 + (cell_start_.capacity() + cell_items_.capacity() + cell_of_.capacity()) * 4 +
+         found_bytes();
 }
 
 }  // namespace regolith

@@ -145,6 +145,7 @@ class NeighborList {
 
  private:
   void flush_pool() const;  // pool -> the list's history (const: the record does not change)
+  std::size_t found_bytes() const;
   void edit_history() {     // the list's history is about to be written from outside
     flush_pool();
     inner_valid_ = false;
@@ -158,6 +159,7 @@ class NeighborList {
   mutable std::vector<std::uint8_t> active_;
   // scratch for binning
   std::vector<std::uint32_t> cell_start_, cell_items_, cell_of_;
+  std::vector<std::vector<std::uint32_t>> found_;  // per thread: partners found by build()
   std::uint64_t builds_ = 0;
   double inner_margin_ = 0;
   bool inner_valid_ = false;
