@@ -278,18 +278,16 @@ void NeighborList::build(const Particles& p) {
       visit(std::size_t(i), [&](std::uint32_t j) { buf.push_back(j); });
       new_offset[std::size_t(i) + 1] = std::uint32_t(buf.size() - at);
     }
-  }
-  // (allocated here, by the calling thread: an allocation inside the parallel region would come
-  // from another thread's malloc arena and raise the peak memory when the old list is freed)
-  for (std::size_t i = 0; i < n; ++i) new_offset[i + 1] += new_offset[i];
-  new_partner.resize(new_offset[n]);
-  new_history.assign(std::size_t(new_offset[n]) * std::size_t(stride_), 0.0);
-  new_active.assign(new_offset[n], 0);
-#pragma omp parallel num_threads(threads_)
-  {
-    const int tid = omp_get_thread_num(), nt = omp_get_num_threads();
-    const long lo = ln * tid / nt, hi = ln * (tid + 1) / nt;
-    const std::vector<std::uint32_t>& buf = found_[std::size_t(tid)];
+#pragma omp barrier
+#pragma omp master
+    {  // (the calling thread allocates: from another thread's malloc arena the new list would
+       // raise the peak memory when the old one is freed)
+      for (std::size_t i = 0; i < n; ++i) new_offset[i + 1] += new_offset[i];
+      new_partner.resize(new_offset[n]);
+      new_history.assign(std::size_t(new_offset[n]) * std::size_t(stride_), 0.0);
+      new_active.assign(new_offset[n], 0);
+    }
+#pragma omp barrier
     std::copy(buf.begin(), buf.end(), new_partner.data() + new_offset[std::size_t(lo)]);
     for (long i = lo; i < hi; ++i) {
       std::uint32_t* row = new_partner.data() + new_offset[i];
