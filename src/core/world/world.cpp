@@ -306,21 +306,17 @@ void World::derive_partition_windows() {
     tb.c.resize(std::size_t(tb.hi - tb.lo));
   }
   window_ = window;
-  // zones of each thread: the rows that other threads' pairs reach (read and add to): with every
-  // pair evaluated at its lower index, only at the low end of its range; the rest, the interior,
-  // only its own pairs touch
+  // zones of each thread: the rows that other threads' pairs reach (read and add to). Every pair
+  // is evaluated at its lower index, so only lower threads reach a thread's rows, and only at the
+  // low end of its range; the rest, the interior, only its own pairs touch
   zones_.assign(2 * std::size_t(T), 0);
   for (int t = 0; t < T; ++t) {
     const long lo = row_bounds_[t], hi = row_bounds_[t + 1];
-    long zl = lo, zh = hi;
-    for (int u = 0; u < T; ++u) {
-      const ThreadBuffer& ub = tbuf_[u];
-      if (u == t || ub.hi <= ub.lo) continue;
-      if (u < t) zl = std::max(zl, std::min(ub.hi, hi));
-      else zh = std::min(zh, std::max(ub.lo, lo));
-    }
+    long zl = lo;
+    for (int u = 0; u < t; ++u)
+      if (tbuf_[u].hi > tbuf_[u].lo) zl = std::max(zl, std::min(tbuf_[u].hi, hi));
     zones_[2 * t] = zl;
-    zones_[2 * t + 1] = std::max(zh, zl);
+    zones_[2 * t + 1] = hi;
   }
   partition_builds_ = nlist_.builds();
 }
@@ -492,11 +488,11 @@ std::size_t World::pair_rows_batched(long lo, long hi, long own_lo, long own_hi,
                        tb.t.empty() ? nullptr : tb.t.data()->data(), tb.c.data(), std::size_t(own_lo),
                        std::size_t(own_hi - own_lo), std::size_t(tb.lo)};
   HertzMindlinBatch& b = batches_[std::size_t(tid)];  // (a member, not thread_local: no TLS lookups)
-  std::uint32_t bi[kCap], bj[kCap], bk[kCap], bs[kCap];
+  std::uint32_t bi[kCap], bj[kCap], bk[kCap];
   int nb = 0;
   std::size_t touching = 0;
   const std::uint32_t* const ioff = nlist_.inner_offsets();
-  const NeighborList::InnerPair* const inner_end = inner + ioff[nlist_.offsets().size() - 1];
+  const NeighborList::InnerPair* const inner_end = inner + nlist_.inner_size();
   // The partners' kinematics and history are gathered when the batch is full, not when a pair
   // is found touching: the screen prefetches them, so that their cache misses overlap with the
   // rest of the screening instead of stalling it one pair at a time.
@@ -505,7 +501,7 @@ std::size_t World::pair_rows_batched(long lo, long hi, long own_lo, long own_hi,
       const Kin& ki = kin[bi[l]];
       const Kin& kj = kin[bj[l]];
       const double ri = b.ri[l], rj = b.rj[l];
-      const double* h = pool + std::size_t(bs[l]) * stride;
+      const double* h = pool + std::size_t(inner[bk[l]].ref) * stride;  // (touched: a slot)
       b.mi[l] = ki.m;
       b.mj[l] = kj.m;
       b.dvx[l] = ki.v[0] - kj.v[0];
@@ -558,7 +554,6 @@ std::size_t World::pair_rows_batched(long lo, long hi, long own_lo, long own_hi,
       bi[nb] = std::uint32_t(i);
       bj[nb] = std::uint32_t(j);
       bk[nb] = std::uint32_t(e - inner);
-      bs[nb] = slot;
       if (++nb == kCap) flush();
     }
   }
@@ -794,8 +789,8 @@ void World::compute_forces(bool kick, bool fused) {
   {
     const int tid = omp_get_thread_num();
     const long lo = row_bounds_[tid], hi = row_bounds_[tid + 1];
-    // zones: [lo, zl) and [zh, hi) may receive pairs of other threads; [zl, zh) is the interior
-    const long zl = zones_[2 * tid], zh = zones_[2 * tid + 1];
+    // zone: [lo, zl) may receive pairs of lower threads; [zl, hi) is the interior
+    const long zl = zones_[2 * tid];
     auto pairs = [&](long a, long b) {
       if (a >= b) return;
       if (fast) {
@@ -829,26 +824,25 @@ void World::compute_forces(bool kick, bool fused) {
     } else {
       if (T > 1) {
         drift_rows(lo, zl, true, moved, moved_inner);
-        drift_rows(zh, hi, true, moved, moved_inner);
 #pragma omp barrier
       }
       constexpr long kBlock = 256;
-      long drifted = zl, kicked = zl;  // next particle to drift / to finish, in [zl, zh)
+      long drifted = zl, kicked = zl;  // next particle to drift / to finish, in [zl, hi)
       for (long b0 = lo; b0 < hi; b0 += kBlock) {
         const long b1 = std::min(b0 + kBlock, hi);
-        const long d = std::min(b1 + W, zh);
+        const long d = std::min(b1 + W, hi);
         if (d > drifted) {
           drift_rows(drifted, d, true, moved, moved_inner);
           drifted = d;
         }
         pairs(b0, b1);
-        const long k = std::min(b1, zh);  // every pair of a row lies at or ahead of it
+        const long k = b1;  // every pair of a row lies at or ahead of it
         if (k > kicked) {
           finish(kicked, k);
           kicked = k;
         }
       }
-      finish(kicked, zh);
+      finish(kicked, hi);
     }
     if (T > 1) {
 #pragma omp barrier
@@ -864,9 +858,8 @@ void World::compute_forces(bool kick, bool fused) {
         }
       }
     }
-    if (!fused) finish(zl, zh);
+    if (!fused) finish(zl, hi);
     finish(lo, zl);
-    finish(zh, hi);
   }
   for (int t = 0; t < T; ++t)
     for (std::size_t wi = 0; wi < nw; ++wi) {
