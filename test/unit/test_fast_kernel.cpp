@@ -114,6 +114,91 @@ TEST(FastKernel, MatchesSlotKernel) {
                                         1, 1, h, h, h, h, dt, h, h + 3, o));
 }
 
+// The walls' fast path (hertz_mindlin_law with the wall as a body of infinite radius and mass)
+// against the general kernel on the same state: a spinning sphere pressed into a plane that
+// moves and turns, over a few steps so that the tangential and rolling history build up and the
+// sliding cap is reached. The world's particle load, the wall's load and the history must be the
+// general kernel's to rounding.
+TEST(FastKernel, WallFastPathMatchesSlotKernel) {
+  for (const char* rolling : {"epsd2", "none"}) {
+    World w;
+    w.settings().gravity = Vec3::Zero();
+    w.settings().time_step = 1e-6;
+    w.settings().spatial_sort = false;
+    Material m;
+    m.youngs_modulus = 45e6;
+    m.poisson_ratio = 0.3;
+    w.materials().add(m);
+    Interaction x;
+    x.restitution = 0.3;
+    x.friction = 0.3;  // sliding at first, sticking once the sphere is dragged along
+    x.rolling_friction = 0.3;
+    w.materials().set_default_interaction(x);
+    ContactModelSpec spec;
+    spec.normal = "hertz";
+    spec.damping = "restitution";
+    spec.tangential = "mindlin_history";
+    spec.rolling = rolling;
+    w.set_contact_model(spec);
+    const Vec3 nrm = Vec3(0.1, -0.2, 1).normalized();
+    PlaneWall& plane = w.emplace_wall<PlaneWall>(Vec3(0, 0, 0), nrm);
+    plane.velocity = Vec3(0.5, -0.2, 0.0);  // fast enough to slide within the steps below
+    plane.angular_velocity = Vec3(0.0, 0.0, 3.0);
+    plane.origin = Vec3(0.01, 0.0, 0.0);
+    const double r = 1e-3;
+    w.add_sphere(nrm * (r - 2e-5), r, 0, Vec3(0.05, 0.03, -0.01) - 0.5 * nrm);
+    w.particles().w[0] = Vec3(40, -25, 10);
+    w.initialise();  // the first forces: the step -1 of the loop below
+    const ContactModel& cm = w.contact_model();
+    const PairCoeffs& pc = cm.pair(0, 0);
+    const int stride = cm.layout().stride;
+    std::vector<double> h(std::size_t(stride), 0.0);  // the general kernel's own history
+    int sliding = 0;
+    for (int step = -1; step < 40; ++step) {
+      // the state that the force evaluation sees: initialise() takes the velocities as given; a
+      // step drifts, then takes the predicted end-of-step velocities
+      const Particles& p = w.particles();
+      const double dt = w.dt(), hs = 0.5 * dt, mass = p.mass[0], inertia = p.inertia[0];
+      Vec3 xn = p.x[0], vp = p.v[0], wp = p.w[0];
+      if (step >= 0) {
+        const Vec3 v_half = p.v[0] + (hs / mass) * p.f[0], w_half = p.w[0] + (hs / inertia) * p.t[0];
+        xn = p.x[0] + dt * v_half;
+        vp = v_half + (hs / mass) * p.f[0];
+        wp = w_half + (hs / inertia) * p.t[0];
+        w.step();
+      }
+      const Vec3 pp = plane.point(), n = plane.normal();
+      const double dist = (xn - pp).dot(n);
+      ContactGeometry g;
+      g.n = n;
+      g.overlap = r - dist;
+      const Vec3 cp = xn - r * n;
+      g.vrel = vp - r * wp.cross(n) - plane.velocity_at(cp);
+      g.wrel = wp - plane.angular_velocity;
+      g.r_eff = r;
+      g.m_eff = mass;
+      g.m_min = mass;
+      ContactResult res;
+      ASSERT_TRUE(evaluate_contact(cm, pc, g, dt, h.data(), res)) << rolling << " step " << step;
+      const Vec3 t_ref = res.rolling_torque - r * n.cross(res.tangential);
+      const double fs = res.force.norm(), ts = t_ref.norm() + 1e-300;
+      EXPECT_LT((w.particles().f[0] - res.force).norm() / fs, 1e-9) << rolling << " step " << step;
+      EXPECT_LT((w.particles().t[0] - t_ref).norm() / ts, 1e-9) << rolling << " step " << step;
+      EXPECT_LT((plane.force + res.force).norm() / fs, 1e-9) << rolling << " step " << step;
+      const Vec3 wt_ref = (cp - plane.origin).cross(-res.force) - res.rolling_torque;
+      EXPECT_LT((plane.torque - wt_ref).norm() / (wt_ref.norm() + 1e-300), 1e-9) << rolling << " step " << step;
+      ASSERT_EQ(w.wall_history()[0].size(), 1u);
+      const auto& wh = w.wall_history()[0][0].h;
+      for (int k = 0; k < stride; ++k)
+        EXPECT_NEAR(wh[std::size_t(k)], h[std::size_t(k)], 1e-9 * (std::fabs(h[std::size_t(k)]) + 1e-12))
+            << rolling << " step " << step << " history " << k;
+      if (res.tangential.norm() >= pc.friction * res.force.dot(n) * (1 - 1e-9)) ++sliding;
+    }
+    EXPECT_GT(sliding, 0) << rolling;  // both regimes of the Coulomb cap were exercised
+    EXPECT_LT(sliding, 41) << rolling;
+  }
+}
+
 TEST(FastKernel, BatchMatchesPair) {
   MaterialTable mt;
   mt.add(Material{});

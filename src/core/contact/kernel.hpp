@@ -282,26 +282,16 @@ struct PairForces {
   double tj[3];  // torque on j
 };
 
-// d = x_i - x_j, dist2 = |d|^2; v, w: (predicted) velocities of i and j. ht, hr: tangential and
-// rolling history of the pair (hr unused without rolling). Returns false when not touching (the
-// caller clears the history).
+// The law itself, from the contact's own terms, shared by the pair and the wall forms: unit normal
+// n (towards the particle i), overlap s > 0, velocity of i's contact point relative to the other
+// body's (vx, vy, vz), relative angular velocity (wx, wy, wz; read only with rolling), effective
+// radius R and mass m. Gives the normal force magnitude fn, the tangential force ft and the
+// rolling torque mr on i.
 template <bool Rolling>
-REGOLITH_ALWAYS_INLINE bool hertz_mindlin_pair(const HertzMindlinCoeffs& c, double dx, double dy, double dz, double dist2,
-                               double ri, double rj, double mi, double mj, const double* vi, const double* wi,
-                               const double* vj, const double* wj, double dt, double* ht, double* hr,
-                               PairForces& o) {
-  const double dist = std::sqrt(dist2);
-  const double s = ri + rj - dist;
-  if (!(s > 0)) return false;
-  const double inv = 1.0 / dist;
-  const double nx = dx * inv, ny = dy * inv, nz = dz * inv;
-  // velocity of i's contact point relative to j's: v_i - v_j - (r_i w_i + r_j w_j) x n
-  const double cx = ri * wi[0] + rj * wj[0], cy = ri * wi[1] + rj * wj[1], cz = ri * wi[2] + rj * wj[2];
-  const double vx = vi[0] - vj[0] - (cy * nz - cz * ny);
-  const double vy = vi[1] - vj[1] - (cz * nx - cx * nz);
-  const double vz = vi[2] - vj[2] - (cx * ny - cy * nx);
-  const double R = ri * rj / (ri + rj);
-  const double m = mi * mj / (mi + mj);
+REGOLITH_ALWAYS_INLINE void hertz_mindlin_law(const HertzMindlinCoeffs& c, double nx, double ny, double nz, double s,
+                                              double vx, double vy, double vz, double wx, double wy, double wz,
+                                              double R, double m, double dt, double* ht, double* hr, double& fn_out,
+                                              double* ft, double* mr) {
   const double vn = vx * nx + vy * ny + vz * nz;
   // normal: K_H s^3/2 + C_H s^1/4 ds/dt with C_H = damping sqrt(m* K_H); a dashpot never pulls
   const double a = std::sqrt(R * s);
@@ -334,7 +324,6 @@ REGOLITH_ALWAYS_INLINE bool hertz_mindlin_pair(const HertzMindlinCoeffs& c, doub
   double mx = 0, my = 0, mz = 0;
   if (Rolling && c.mur > 0) {
     detail::to_tangent_plane3(hr, nx, ny, nz);
-    const double wx = wi[0] - wj[0], wy = wi[1] - wj[1], wz = wi[2] - wj[2];
     const double wn = wx * nx + wy * ny + wz * nz;
     const double kd = c.kr * ksec * R * R * dt;
     mx = hr[0] - kd * (wx - wn * nx);
@@ -352,6 +341,39 @@ REGOLITH_ALWAYS_INLINE bool hertz_mindlin_pair(const HertzMindlinCoeffs& c, doub
     hr[1] = my;
     hr[2] = mz;
   }
+  fn_out = fn;
+  ft[0] = fx;
+  ft[1] = fy;
+  ft[2] = fz;
+  mr[0] = mx;
+  mr[1] = my;
+  mr[2] = mz;
+}
+
+// d = x_i - x_j, dist2 = |d|^2; v, w: (predicted) velocities of i and j. ht, hr: tangential and
+// rolling history of the pair (hr unused without rolling). Returns false when not touching (the
+// caller clears the history).
+template <bool Rolling>
+REGOLITH_ALWAYS_INLINE bool hertz_mindlin_pair(const HertzMindlinCoeffs& c, double dx, double dy, double dz, double dist2,
+                               double ri, double rj, double mi, double mj, const double* vi, const double* wi,
+                               const double* vj, const double* wj, double dt, double* ht, double* hr,
+                               PairForces& o) {
+  const double dist = std::sqrt(dist2);
+  const double s = ri + rj - dist;
+  if (!(s > 0)) return false;
+  const double inv = 1.0 / dist;
+  const double nx = dx * inv, ny = dy * inv, nz = dz * inv;
+  // velocity of i's contact point relative to j's: v_i - v_j - (r_i w_i + r_j w_j) x n
+  const double cx = ri * wi[0] + rj * wj[0], cy = ri * wi[1] + rj * wj[1], cz = ri * wi[2] + rj * wj[2];
+  const double vx = vi[0] - vj[0] - (cy * nz - cz * ny);
+  const double vy = vi[1] - vj[1] - (cz * nx - cx * nz);
+  const double vz = vi[2] - vj[2] - (cx * ny - cy * nx);
+  const double R = ri * rj / (ri + rj);
+  const double m = mi * mj / (mi + mj);
+  double fn, ft[3], mr[3];
+  hertz_mindlin_law<Rolling>(c, nx, ny, nz, s, vx, vy, vz, wi[0] - wj[0], wi[1] - wj[1], wi[2] - wj[2], R, m, dt, ht,
+                             hr, fn, ft, mr);
+  const double fx = ft[0], fy = ft[1], fz = ft[2], mx = mr[0], my = mr[1], mz = mr[2];
   o.f[0] = fn * nx + fx;
   o.f[1] = fn * ny + fy;
   o.f[2] = fn * nz + fz;

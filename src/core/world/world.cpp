@@ -561,11 +561,15 @@ std::size_t World::pair_rows_batched(long lo, long hi, long own_lo, long own_hi,
   return touching;
 }
 
-void World::wall_forces_range(long lo, long hi, int tid, const WallPlaneScreen* planes) {
+void World::wall_forces_range(long lo, long hi, int tid, const WallPlaneScreen* planes,
+                              const HertzMindlinCoeffs* fast) {
   const std::size_t nw = walls_.size();
   if (nw == 0) return;
   const ContactModel& cm = model_;
   const int stride = cm.layout().stride;
+  const int lt = cm.layout().tangential, lr = cm.layout().rolling;
+  const bool rolling = cm.rolling == RollingModel::Epsd2;
+  const std::size_t nmat = std::size_t(materials_.size());
   const double dt = dt_;
   static thread_local std::vector<WallContactPoint> pts;
   static thread_local std::vector<WallContactState> next;
@@ -613,6 +617,32 @@ void World::wall_forces_range(long lo, long hi, int tid, const WallPlaneScreen* 
         st.h.fill(0.0);
         for (const auto& old : hist)
           if (old.wall == int(wi_) && old.feature == c.feature) { st.h = old.h; break; }
+        if (fast) {  // the same law on plain doubles (hertz_mindlin_law): the wall as a body of infinite radius and mass
+          const double s = ri - c.distance;
+          if (!(s > 0)) continue;
+          const Vec3& n = c.normal;
+          const Vec3 cp = xi - ri * n;
+          const Vec3 vrel = vi - ri * wi.cross(n) - wall.velocity_at(cp);
+          const Vec3 wrel = wi - wall.angular_velocity;
+          double fn, ft[3], mr[3];
+          const HertzMindlinCoeffs& hc = fast[std::size_t(p_.material[i]) * nmat + std::size_t(wall.material)];
+          double* h = st.h.data();
+          if (rolling)
+            hertz_mindlin_law<true>(hc, n.x(), n.y(), n.z(), s, vrel.x(), vrel.y(), vrel.z(), wrel.x(), wrel.y(),
+                                    wrel.z(), ri, ki.m, dt, h + lt, h + lr, fn, ft, mr);
+          else
+            hertz_mindlin_law<false>(hc, n.x(), n.y(), n.z(), s, vrel.x(), vrel.y(), vrel.z(), 0, 0, 0, ri, ki.m, dt,
+                                     h + lt, h, fn, ft, mr);
+          const Vec3 f(fn * n.x() + ft[0], fn * n.y() + ft[1], fn * n.z() + ft[2]);
+          const Vec3 m(mr[0], mr[1], mr[2]);
+          p_.f[i] += f;
+          p_.t[i] += m - ri * n.cross(Vec3(ft[0], ft[1], ft[2]));
+          ++p_.contacts[i];
+          wf[wi_] -= f;
+          wt[wi_] += (cp - wall.origin).cross(-f) - m;
+          next.push_back(st);
+          continue;
+        }
         g.n = c.normal;
         g.overlap = ri - c.distance;
         const Vec3 cp = xi - ri * g.n;
@@ -806,7 +836,7 @@ void World::compute_forces(bool kick, bool fused) {
     };
     auto finish = [&](long a, long b) {  // walls, then the second half kick
       if (a >= b) return;
-      wall_forces_range(a, b, tid, planes.data());
+      wall_forces_range(a, b, tid, planes.data(), fast ? fast_coeffs_.data() : nullptr);
       if (kick) kick_rows(a, b, predict, flagged, next_build, next_inner);
     };
     if (!preset)  // (step() already did this in its first loop when it could)

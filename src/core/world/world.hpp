@@ -170,7 +170,9 @@ class World {
     bool plane = false;
     double px = 0, py = 0, pz = 0, nx = 0, ny = 0, nz = 0;
   };
-  void wall_forces_range(long lo, long hi, int tid, const WallPlaneScreen* planes);
+  // fast: the Hertz-Mindlin coefficients per material pair when the fast path applies (the same
+  // law as the general kernel, written out), else null
+  void wall_forces_range(long lo, long hi, int tid, const WallPlaneScreen* planes, const HertzMindlinCoeffs* fast);
   // Rows [lo, hi) of thread tid, whose own particles are [own_lo, own_hi): partners outside
   // those go to the thread's buffer.
   template <class Law>
