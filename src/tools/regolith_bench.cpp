@@ -86,6 +86,7 @@ struct Args {
   bool prepare_only = false;
   int prep_threads = 1;
   double inner = 0;  // inner-list margin (m), 0 = the engine's default
+  bool phases = false;  // time the phases of each step (the plain loops, not the fused pass)
 };
 
 struct Geometry {
@@ -352,6 +353,7 @@ int run(const Args& a) {
   CacheHeader h;
   load_cache(path, w, h);
   if (a.inner > 0) w.neighbors().set_inner_margin(a.inner);
+  if (a.phases) w.settings().profile_phases = true;
   const long n = long(w.particles().size());
   const auto builds0 = w.neighbors().builds();
   auto tw = std::chrono::steady_clock::now();
@@ -359,6 +361,7 @@ int run(const Args& a) {
   const double warm_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - tw).count();
   const auto builds1 = w.neighbors().builds();
   double touching = 0, pairs = 0;
+  const PhaseTimes ph0 = w.phase_times();
   const double c0 = cpu_seconds();
   const auto t0 = std::chrono::steady_clock::now();
   const World& cw = w;  // read through const: a non-const accessor would drop the fused pass
@@ -393,6 +396,14 @@ int run(const Args& a) {
   // CPU time of the window against wall x threads: well below 1 means the machine was busy
   // with other work (or the threads waited on each other).
   std::printf("cpu_s_window %.3f cpu_utilisation %.2f\n", cpu, cpu / (s * a.threads));
+  if (a.phases) {  // where the window's time went, per particle-step
+    const PhaseTimes& ph = w.phase_times();
+    const double k = 1e9 / (double(n) * a.steps);
+    std::printf("phase_ns_per_particle_step drift %.1f sort %.1f list %.1f inner %.1f pairs %.1f finish %.1f "
+                "(plain loops; pairs and finish: the first thread)\n",
+                k * (ph.drift - ph0.drift), k * (ph.sort - ph0.sort), k * (ph.list - ph0.list),
+                k * (ph.inner - ph0.inner), k * (ph.pairs - ph0.pairs), k * (ph.finish - ph0.finish));
+  }
   std::printf("ns_per_particle_step %.2f\n", 1e9 * s / (double(n) * a.steps));
   std::printf("particle_steps_per_s %.4e\n", pps);
   return 0;
@@ -418,10 +429,11 @@ int main(int argc, char** argv) {
     else if (s == "--prep-threads") a.prep_threads = std::stoi(next());
     else if (s == "--inner") a.inner = std::stod(next());
     else if (s == "--prepare") a.prepare_only = true;
+    else if (s == "--phases") a.phases = true;
     else {
       std::fprintf(stderr,
                    "usage: regolith_bench --n N --threads T [--work DIR] [--warm 1000] [--steps 4000]\n"
-                   "                      [--prepare] [--prep-threads 1]\n");
+                   "                      [--prepare] [--prep-threads 1] [--inner MARGIN_M] [--phases]\n");
       return 2;
     }
   }

@@ -3,6 +3,7 @@
 // contact history, a fixed thread count must be bit-reproducible.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <map>
 #include <random>
@@ -434,6 +435,42 @@ TEST(EngineMachinery, FusedPassGivesTheSameBits) {
 // A particle moved through a reference held across steps is not seen by the prediction: the
 // fused drift notices it past the rebuild distance, counts a miss and the next step rebuilds.
 // The same move through a fresh particles() call is seen before the step (no miss).
+// Profiling the phases takes the plain loops: the same bits as the fused pass, every step
+// counted, and the phase times are parts of the elapsed time.
+TEST(EngineMachinery, PhaseProfileKeepsTheBitsAndAddsUp) {
+  for (int threads : {1, 2}) {
+    World a, b;
+    build_heap(a, threads, true);
+    build_heap(b, threads, true);
+    b.settings().profile_phases = true;
+    a.run(200);
+    const auto t0 = std::chrono::steady_clock::now();
+    b.run(200);
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    EXPECT_GT(a.fused_steps(), 100u);
+    EXPECT_EQ(b.fused_steps(), 0u);
+    const Particles& pa = std::as_const(a).particles();
+    const Particles& pb = std::as_const(b).particles();
+    for (std::size_t i = 0; i < pa.size(); ++i) {
+      ASSERT_EQ(pa.x[i], pb.x[i]) << "threads " << threads;
+      ASSERT_EQ(pa.v[i], pb.v[i]) << "threads " << threads;
+    }
+    const PhaseTimes& ph = b.phase_times();
+    EXPECT_EQ(ph.steps, 200u);
+    EXPECT_EQ(a.phase_times().steps, 0u);
+    const double parts[] = {ph.drift, ph.sort, ph.list, ph.inner, ph.pairs, ph.finish};
+    double sum = 0;
+    for (double t : parts) {
+      EXPECT_GE(t, 0.0);
+      sum += t;
+    }
+    EXPECT_GT(ph.drift, 0.0);
+    EXPECT_GT(ph.pairs, 0.0);
+    EXPECT_GT(ph.list, 0.0);  // the heap moves: its lists were rebuilt
+    EXPECT_LE(sum, elapsed) << "threads " << threads;
+  }
+}
+
 TEST(EngineMachinery, EditsBehindTheWorldsBackAreCaught) {
   for (bool held : {true, false}) {
     World w;

@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <sstream>
 #include <type_traits>
@@ -176,6 +177,8 @@ struct HertzMindlinLaw {
     return true;
   }
 };
+
+double seconds_now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 
 // Rows per chunk of the parallel loops that run drift_rows / kick_rows outside compute_forces.
 constexpr long kRowChunk = 1024;
@@ -814,6 +817,7 @@ void World::compute_forces(bool kick, bool fused) {
   const bool preset = forces_preset_ || fused;
   forces_preset_ = false;
   nlist_.mark_pool_dirty();  // the pair loops write the history pool
+  const bool profile = settings_.profile_phases && !fused;
 #pragma omp parallel num_threads(T) reduction(+ : touching) \
     reduction(| : flagged, next_build, next_inner, moved, moved_inner)
   {
@@ -850,7 +854,9 @@ void World::compute_forces(bool kick, bool fused) {
     std::fill(tb.t.begin(), tb.t.end(), Vec3::Zero());
     std::fill(tb.c.begin(), tb.c.end(), 0);
     if (!fused) {
+      const double t0 = profile ? seconds_now() : 0;
       pairs(lo, hi);
+      if (profile && tid == 0) phases_.pairs += seconds_now() - t0;
     } else {
       if (T > 1) {
         drift_rows(lo, zl, true, moved, moved_inner);
@@ -874,6 +880,7 @@ void World::compute_forces(bool kick, bool fused) {
       }
       finish(kicked, hi);
     }
+    const double t1 = profile ? seconds_now() : 0;
     if (T > 1) {
 #pragma omp barrier
       // the other threads' contributions to this thread's particles, in a fixed order
@@ -890,6 +897,7 @@ void World::compute_forces(bool kick, bool fused) {
     }
     if (!fused) finish(zl, hi);
     finish(lo, zl);
+    if (profile && tid == 0) phases_.finish += seconds_now() - t1;
   }
   for (int t = 0; t < T; ++t)
     for (std::size_t wi = 0; wi < nw; ++wi) {
@@ -980,7 +988,8 @@ void World::step() {
   if (!initialised_) throw std::logic_error("World::step before initialise()");
   const double dt = dt_;
   const long n = long(p_.size());
-  const bool fuse = settings_.fused_pass && predicted_ && !next_build_ && !next_inner_ && !bodies_ && hooks_.empty() &&
+  const bool profile = settings_.profile_phases;
+  const bool fuse = settings_.fused_pass && !profile && predicted_ && !next_build_ && !next_inner_ && !bodies_ && hooks_.empty() &&
                     nlist_.inner_valid() && long(pos_.size()) == n && long(kin_.size()) == n &&
                     nlist_.offsets().size() == std::size_t(n) + 1 &&
                     nlist_.build_positions().size() == std::size_t(n);
@@ -1003,9 +1012,27 @@ void World::step() {
   // here instead of compute_forces doing so in a loop of its own.
   const bool preset = !bodies_;
   const long chunks = (n + kRowChunk - 1) / kRowChunk;
-#pragma omp parallel for num_threads(settings_.threads) schedule(static) reduction(| : moved, moved_inner)
-  for (long c = 0; c < chunks; ++c)
-    drift_rows(c * kRowChunk, std::min(n, (c + 1) * kRowChunk), preset, moved, moved_inner);
+  double t0 = profile ? seconds_now() : 0;
+  auto lap = [&](double& phase) {  // adds the time since the last lap to phase
+    if (!profile) return;
+    const double t = seconds_now();
+    phase += t - t0;
+    t0 = t;
+  };
+  const int T = settings_.threads;
+  if (T > 1 && int(row_bounds_.size()) == T + 1 && row_bounds_.back() == n) {
+    // each thread drifts the rows whose forces it will sum (the last step's partition), so that
+    // a particle's data stays in one core's cache from the drift to the kick
+#pragma omp parallel num_threads(T) reduction(| : moved, moved_inner)
+    {
+      const int tid = omp_get_thread_num();
+      drift_rows(row_bounds_[tid], row_bounds_[tid + 1], preset, moved, moved_inner);
+    }
+  } else {
+#pragma omp parallel for num_threads(T) schedule(static) reduction(| : moved, moved_inner)
+    for (long c = 0; c < chunks; ++c)
+      drift_rows(c * kRowChunk, std::min(n, (c + 1) * kRowChunk), preset, moved, moved_inner);
+  }
   if (bodies_) {
     bodies_->first_half(p_, dt);
     moved_inner = 0;
@@ -1019,11 +1046,16 @@ void World::step() {
     }
   }
   for (auto& w : walls_) w->advance(dt);
+  lap(phases_.drift);
   if (screen ? moved != 0 : nlist_.needs_build(p_)) {
     if (settings_.spatial_sort && !bodies_ && p_.size() >= settings_.spatial_sort_min) sort_particles();
+    lap(phases_.sort);
     nlist_.build(p_);
+    lap(phases_.list);
   }
   if (moved_inner || !nlist_.inner_valid()) nlist_.build_inner(p_);
+  lap(phases_.inner);
+  if (profile) ++phases_.steps;
   forces_preset_ = preset;
   if (hooks_.empty()) {
     compute_forces(true);  // the second half kick fused into the force loop
@@ -1044,9 +1076,19 @@ void World::kick_after_hooks() {
   const long n = long(p_.size());
   const long chunks = (n + kRowChunk - 1) / kRowChunk;
   int flagged = 0, unused_build = 0, unused_inner = 0;
-#pragma omp parallel for num_threads(settings_.threads) schedule(static) reduction(| : flagged)
-  for (long c = 0; c < chunks; ++c)
-    kick_rows(c * kRowChunk, std::min(n, (c + 1) * kRowChunk), false, flagged, unused_build, unused_inner);
+  const int T = settings_.threads;
+  if (T > 1 && int(row_bounds_.size()) == T + 1 && row_bounds_.back() == n) {
+#pragma omp parallel num_threads(T) reduction(| : flagged)
+    {  // the rows each thread has just summed (see step())
+      const int tid = omp_get_thread_num();
+      int b = 0, i = 0;
+      kick_rows(row_bounds_[tid], row_bounds_[tid + 1], false, flagged, b, i);
+    }
+  } else {
+#pragma omp parallel for num_threads(T) schedule(static) reduction(| : flagged)
+    for (long c = 0; c < chunks; ++c)
+      kick_rows(c * kRowChunk, std::min(n, (c + 1) * kRowChunk), false, flagged, unused_build, unused_inner);
+  }
   stability_flag_ = flagged;
 }
 

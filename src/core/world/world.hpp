@@ -43,6 +43,21 @@ struct WorldSettings {
   // steps where the last kick predicts no list rebuild. Results are the same bits either way;
   // off only to measure or test it.
   bool fused_pass = true;
+  // Time the phases of each step (World::phase_times()). The fused pass interleaves drift,
+  // forces and kick, so a profiled step takes the plain loops (the same bits, somewhat slower).
+  bool profile_phases = false;
+};
+
+// Wall-clock seconds spent in each phase of step() while WorldSettings::profile_phases is on;
+// pairs and finish are the first thread's share (the others run the same phases alongside).
+struct PhaseTimes {
+  double drift = 0;   // first half kick, drift, rebuild screens
+  double sort = 0;    // spatial sorting at list rebuilds
+  double list = 0;    // neighbour list rebuilds
+  double inner = 0;   // inner list rebuilds
+  double pairs = 0;   // particle-particle contacts (screen, law, scatter)
+  double finish = 0;  // buffer reduction, wall contacts and the second half kick
+  std::uint64_t steps = 0;
 };
 
 class World {
@@ -97,6 +112,7 @@ class World {
   std::uint64_t prediction_misses() const { return prediction_misses_; }
   // Largest |j - i| of a listed pair (i, j): how far in storage order a particle's partners lie.
   long pair_window() const { return window_; }
+  const PhaseTimes& phase_times() const { return phases_; }
 
   // Critical time step of the current particles and materials (Rayleigh time for Hertz, the
   // spring period for linear laws), and the bound above which a user time step is refused.
@@ -227,6 +243,7 @@ class World {
   bool predicted_ = false;
   int next_build_ = 1, next_inner_ = 1;
   std::uint64_t fused_steps_ = 0, prediction_misses_ = 0;
+  PhaseTimes phases_;
   double dt_ = 0, time_ = 0, gap_ = 0;
   std::uint64_t steps_ = 0;
   std::size_t touching_ = 0;
