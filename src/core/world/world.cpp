@@ -180,6 +180,12 @@ struct HertzMindlinLaw {
 
 double seconds_now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 
+// A particle's position and radius, as the pair screens read them.
+struct PosRad {
+  double x, y, z, r;
+};
+inline PosRad pos_rad(const Vec3* x, const double* r, std::size_t i) { return {x[i].x(), x[i].y(), x[i].z(), r[i]}; }
+
 // Rows per chunk of the parallel loops that run drift_rows / kick_rows outside compute_forces.
 constexpr long kRowChunk = 1024;
 
@@ -198,11 +204,9 @@ inline void sub3(Vec3& a, const double* b) {
 
 void World::refresh_packed() {
   const long n = long(p_.size());
-  pos_.resize(n);
   kin_.resize(n);
 #pragma omp parallel for num_threads(settings_.threads) schedule(static)
   for (long i = 0; i < n; ++i) {
-    pos_[i] = {p_.x[i].x(), p_.x[i].y(), p_.x[i].z(), p_.radius[i]};
     Kin& k = kin_[i];
     for (int c = 0; c < 3; ++c) {
       k.v[c] = p_.v[i][c];
@@ -329,7 +333,8 @@ std::size_t World::pair_rows(const Law& law, long lo, long hi, long own_lo, long
   NeighborList& nl = nlist_;
   double* const pool = nl.pool();
   const std::size_t stride = std::size_t(nlist_.stride());
-  const PosRad* pos = pos_.data();
+  const Vec3* const X = p_.x.data();
+  const double* const R = p_.radius.data();
   const Kin* kin = kin_.data();
   Vec3* F = p_.f.data();
   Vec3* M = p_.t.data();
@@ -342,7 +347,7 @@ std::size_t World::pair_rows(const Law& law, long lo, long hi, long own_lo, long
   const std::uint32_t* const ioff = nlist_.inner_offsets();
   for (long li = lo; li < hi; ++li) {
     const std::size_t i = std::size_t(li);
-    const PosRad pi = pos[i];
+    const PosRad pi = pos_rad(X, R, i);
     const Kin& ki = kin[i];
     double fi[3] = {0, 0, 0}, ti[3] = {0, 0, 0};
     int ci = 0;
@@ -350,7 +355,7 @@ std::size_t World::pair_rows(const Law& law, long lo, long hi, long own_lo, long
     NeighborList::InnerPair* const eend = inner + ioff[i + 1];
     for (; e != eend; ++e) {
       const std::size_t j = e->j;
-      const PosRad& pj = pos[j];
+      const PosRad pj = pos_rad(X, R, j);
       const double dx = pi.x - pj.x, dy = pi.y - pj.y, dz = pi.z - pj.z;
       const double dist2 = dx * dx + dy * dy + dz * dz;
       const double reach = pi.r + pj.r + law.gap;
@@ -479,7 +484,8 @@ std::size_t World::pair_rows_batched(long lo, long hi, long own_lo, long own_hi,
   double* const pool = nl.pool();
   const std::size_t stride = std::size_t(nlist_.stride());
   const int lt = model_.layout().tangential, lr = model_.layout().rolling;
-  const PosRad* const pos = pos_.data();
+  const Vec3* const X = p_.x.data();
+  const double* const R = p_.radius.data();
   const Kin* const kin = kin_.data();
   ThreadBuffer& tb = tbuf_[tid];
   const HertzMindlinCoeffs c = fast_coeffs_[0];
@@ -531,13 +537,13 @@ std::size_t World::pair_rows_batched(long lo, long hi, long own_lo, long own_hi,
   constexpr long kAhead = 16;  // inner pairs ahead whose partner position is prefetched
   for (long li = lo; li < hi; ++li) {
     const std::size_t i = std::size_t(li);
-    const PosRad pi = pos[i];
+    const PosRad pi = pos_rad(X, R, i);
     NeighborList::InnerPair* e = inner + ioff[i];
     NeighborList::InnerPair* const eend = inner + ioff[i + 1];
     for (; e != eend; ++e) {
-      if (e + kAhead < inner_end) __builtin_prefetch(pos + e[kAhead].j);
+      if (e + kAhead < inner_end) __builtin_prefetch(X + e[kAhead].j);
       const std::size_t j = e->j;
-      const PosRad& pj = pos[j];
+      const PosRad pj = pos_rad(X, R, j);
       const double dx = pi.x - pj.x, dy = pi.y - pj.y, dz = pi.z - pj.z;
       const double dist2 = dx * dx + dy * dy + dz * dz;
       const double reach = pi.r + pj.r;
@@ -719,7 +725,6 @@ inline void World::drift_rows(long lo, long hi, bool preset, int& moved, int& mo
       p_.contacts[i] = 0;
     }
     const double x0 = x[0], x1 = x[1], x2 = x[2];
-    pos_[i] = {x0, x1, x2, p_.radius[i]};
     if (screen) {
       const double* b = xb[i].data();
       const double a0 = x0 - b[0], a1 = x1 - b[1], a2 = x2 - b[2];
@@ -777,7 +782,7 @@ inline void World::kick_rows(long lo, long hi, bool predict, int& flagged, int& 
 void World::compute_forces(bool kick, bool fused) {
   const int T = settings_.threads;
   const long n = long(p_.size());
-  if (long(pos_.size()) != n || long(kin_.size()) != n) refresh_packed();
+  if (long(kin_.size()) != n) refresh_packed();
   if (!nlist_.inner_valid()) nlist_.build_inner(p_);
   prepare_partition();
   const std::size_t nw = walls_.size();
@@ -974,7 +979,6 @@ void World::sort_particles() {
   apply(p_.material); apply(p_.body); apply(p_.contacts); apply(p_.id);
   apply(wall_hist_);
   apply(k_self_);
-  apply(pos_);
   apply(kin_);
   nlist_.permute(order);
   ++reorders_;
@@ -990,7 +994,7 @@ void World::step() {
   const long n = long(p_.size());
   const bool profile = settings_.profile_phases;
   const bool fuse = settings_.fused_pass && !profile && predicted_ && !next_build_ && !next_inner_ && !bodies_ && hooks_.empty() &&
-                    nlist_.inner_valid() && long(pos_.size()) == n && long(kin_.size()) == n &&
+                    nlist_.inner_valid() && long(kin_.size()) == n &&
                     nlist_.offsets().size() == std::size_t(n) + 1 &&
                     nlist_.build_positions().size() == std::size_t(n);
   predicted_ = false;
@@ -1003,7 +1007,6 @@ void World::step() {
     if (stability_flag_) check_stability();
     return;
   }
-  pos_.resize(n);
   kin_.resize(n);
   const bool screen = !bodies_ && long(nlist_.build_positions().size()) == n &&
                       nlist_.offsets().size() == std::size_t(n) + 1;
@@ -1041,7 +1044,6 @@ void World::step() {
     const double lim2_inner = nlist_.inner_rebuild_distance2();
 #pragma omp parallel for num_threads(settings_.threads) schedule(static) reduction(| : moved_inner)
     for (long i = 0; i < n; ++i) {
-      pos_[i] = {p_.x[i].x(), p_.x[i].y(), p_.x[i].z(), p_.radius[i]};
       if (screen_inner && (p_.x[i] - xin[i]).squaredNorm() > lim2_inner) moved_inner = 1;
     }
   }
@@ -1132,7 +1134,7 @@ std::size_t World::memory_bytes() const {
   const std::size_t n = p_.size();
   std::size_t b = n * (5 * sizeof(Vec3) + 3 * sizeof(double) + 3 * sizeof(int) + 8);
   b += nlist_.memory_bytes() + k_self_.capacity() * 8;
-  b += pos_.capacity() * sizeof(PosRad) + kin_.capacity() * sizeof(Kin);
+  b += kin_.capacity() * sizeof(Kin);
   for (const auto& tb : tbuf_) b += tb.f.capacity() * sizeof(Vec3) * 2 + tb.c.capacity() * sizeof(int);
   for (const auto& h : wall_hist_) b += sizeof(h) + h.capacity() * sizeof(WallContactState);
   return b;

@@ -196,11 +196,9 @@ class World {
   template <bool Rolling>
   std::size_t pair_rows_batched(long lo, long hi, long own_lo, long own_hi, int tid);
 
-  // Packed per-particle data of the pair loop (refreshed every step from Particles): position
-  // and radius in one 32-byte block, predicted velocities and mass in one 64-byte line.
-  struct alignas(32) PosRad {
-    double x, y, z, r;
-  };
+  // Packed per-particle data of the pair loop (refreshed every step from Particles): predicted
+  // velocities and mass in one 64-byte line. (The screen reads positions and radii from
+  // Particles itself: a packed copy cost a write stream per step and gained nothing.)
   struct alignas(64) Kin {
     double v[3], m, w[3], pad;
   };
@@ -225,7 +223,6 @@ class World {
   // Velocities at the end of the step, predicted from the last accelerations: the dashpots see
   // v(t+dt) to O(dt^2) instead of the half-step velocity, which keeps restitution exact at
   // practical time steps. Kept in kin_ beside the mass.
-  std::vector<PosRad> pos_;
   std::vector<Kin> kin_;
   std::vector<long> row_bounds_;          // thread t owns rows [row_bounds_[t], row_bounds_[t+1])
   long window_ = 0;                       // largest |j - i| of a listed pair (i, j)
