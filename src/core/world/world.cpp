@@ -178,7 +178,9 @@ struct HertzMindlinLaw {
   }
 };
 
-double seconds_now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
+double seconds_now() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
 
 // A particle's position and radius, as the pair screens read them.
 struct PosRad {
@@ -626,7 +628,9 @@ void World::wall_forces_range(long lo, long hi, int tid, const WallPlaneScreen* 
         st.h.fill(0.0);
         for (const auto& old : hist)
           if (old.wall == int(wi_) && old.feature == c.feature) { st.h = old.h; break; }
-        if (fast) {  // the same law on plain doubles (hertz_mindlin_law): the wall as a body of infinite radius and mass
+        // the fast path's law (hertz_mindlin_law) on plain doubles: the wall as a body of
+        // infinite radius and mass
+        if (fast) {
           const double s = ri - c.distance;
           if (!(s > 0)) continue;
           const Vec3& n = c.normal;
@@ -993,8 +997,8 @@ void World::step() {
   const double dt = dt_;
   const long n = long(p_.size());
   const bool profile = settings_.profile_phases;
-  const bool fuse = settings_.fused_pass && !profile && predicted_ && !next_build_ && !next_inner_ && !bodies_ && hooks_.empty() &&
-                    nlist_.inner_valid() && long(kin_.size()) == n &&
+  const bool fuse = settings_.fused_pass && !profile && predicted_ && !next_build_ && !next_inner_ && !bodies_ &&
+                    hooks_.empty() && nlist_.inner_valid() && long(kin_.size()) == n &&
                     nlist_.offsets().size() == std::size_t(n) + 1 &&
                     nlist_.build_positions().size() == std::size_t(n);
   predicted_ = false;
