@@ -988,6 +988,29 @@ void World::sort_particles() {
   ++reorders_;
 }
 
+// rows(lo, hi, a, b) over all particles on the threads, the two flags OR-reduced into a and b:
+// on the force partition's rows when it is valid (each thread then drifts and kicks the rows
+// whose forces it sums, so a particle's data stays in one core's cache), else in static chunks.
+template <class Rows>
+void World::sweep_rows(int& a, int& b, Rows rows) {
+  const long n = long(p_.size());
+  const int T = settings_.threads;
+  int fa = 0, fb = 0;
+  if (T > 1 && int(row_bounds_.size()) == T + 1 && row_bounds_.back() == n) {
+#pragma omp parallel num_threads(T) reduction(| : fa, fb)
+    {
+      const int tid = omp_get_thread_num();
+      rows(row_bounds_[tid], row_bounds_[tid + 1], fa, fb);
+    }
+  } else {
+    const long chunks = (n + kRowChunk - 1) / kRowChunk;
+#pragma omp parallel for num_threads(T) schedule(static) reduction(| : fa, fb)
+    for (long c = 0; c < chunks; ++c) rows(c * kRowChunk, std::min(n, (c + 1) * kRowChunk), fa, fb);
+  }
+  a |= fa;
+  b |= fb;
+}
+
 // One velocity-Verlet step. When the last step's kick predicted that this drift crosses neither
 // rebuild distance (and nothing was changed through the world since), the drift is swept along
 // with the forces and the kick in one fused pass (compute_forces); otherwise the drift runs as
@@ -1018,7 +1041,6 @@ void World::step() {
   // Without clumps nothing reads the old loads after this loop, so it resets them (to gravity)
   // here instead of compute_forces doing so in a loop of its own.
   const bool preset = !bodies_;
-  const long chunks = (n + kRowChunk - 1) / kRowChunk;
   double t0 = profile ? seconds_now() : 0;
   auto lap = [&](double& phase) {  // adds the time since the last lap to phase
     if (!profile) return;
@@ -1026,20 +1048,7 @@ void World::step() {
     phase += t - t0;
     t0 = t;
   };
-  const int T = settings_.threads;
-  if (T > 1 && int(row_bounds_.size()) == T + 1 && row_bounds_.back() == n) {
-    // each thread drifts the rows whose forces it will sum (the last step's partition), so that
-    // a particle's data stays in one core's cache from the drift to the kick
-#pragma omp parallel num_threads(T) reduction(| : moved, moved_inner)
-    {
-      const int tid = omp_get_thread_num();
-      drift_rows(row_bounds_[tid], row_bounds_[tid + 1], preset, moved, moved_inner);
-    }
-  } else {
-#pragma omp parallel for num_threads(T) schedule(static) reduction(| : moved, moved_inner)
-    for (long c = 0; c < chunks; ++c)
-      drift_rows(c * kRowChunk, std::min(n, (c + 1) * kRowChunk), preset, moved, moved_inner);
-  }
+  sweep_rows(moved, moved_inner, [&](long lo, long hi, int& m, int& mi) { drift_rows(lo, hi, preset, m, mi); });
   if (bodies_) {
     bodies_->first_half(p_, dt);
     moved_inner = 0;
@@ -1079,22 +1088,11 @@ void World::step() {
 // The kick of compute_forces(true), run after the force hooks: second half kick of velocity
 // Verlet for free spheres and the same cheap instability screen.
 void World::kick_after_hooks() {
-  const long n = long(p_.size());
-  const long chunks = (n + kRowChunk - 1) / kRowChunk;
-  int flagged = 0, unused_build = 0, unused_inner = 0;
-  const int T = settings_.threads;
-  if (T > 1 && int(row_bounds_.size()) == T + 1 && row_bounds_.back() == n) {
-#pragma omp parallel num_threads(T) reduction(| : flagged)
-    {  // the rows each thread has just summed (see step())
-      const int tid = omp_get_thread_num();
-      int b = 0, i = 0;
-      kick_rows(row_bounds_[tid], row_bounds_[tid + 1], false, flagged, b, i);
-    }
-  } else {
-#pragma omp parallel for num_threads(T) schedule(static) reduction(| : flagged)
-    for (long c = 0; c < chunks; ++c)
-      kick_rows(c * kRowChunk, std::min(n, (c + 1) * kRowChunk), false, flagged, unused_build, unused_inner);
-  }
+  int flagged = 0, unused = 0;
+  sweep_rows(flagged, unused, [&](long lo, long hi, int& f, int&) {
+    int no_build = 0, no_inner = 0;  // (no prediction with hooks: the next drift screens)
+    kick_rows(lo, hi, false, f, no_build, no_inner);
+  });
   stability_flag_ = flagged;
 }
 

@@ -177,6 +177,8 @@ class World {
   // of the next step's drift (computed exactly as drift_rows will).
   void kick_rows(long lo, long hi, bool predict, int& flagged, int& next_build, int& next_inner);
   void kick_after_hooks();  // second half kick + instability screen, when hooks ran after the forces
+  template <class Rows>
+  void sweep_rows(int& a, int& b, Rows rows);  // rows(lo, hi, a, b) on the threads (world.cpp)
   void check_stability() const;
   void refresh_packed();
   void sort_particles();
