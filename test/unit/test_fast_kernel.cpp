@@ -404,10 +404,12 @@ TEST(EngineMachinery, ThreadCountsAgreeToRounding) {
 // separate loops, at one, two and three threads (zones at thread boundaries, buffer reduction;
 // three: a middle thread with zones at both ends).
 TEST(EngineMachinery, FusedPassGivesTheSameBits) {
-  for (int threads : {1, 2, 3}) {
+  // (1200 particles: the window's ring keeps the packed copies of one thread's rows; 6000: of
+  // every thread's interior rows, at three threads too)
+  for (auto [threads, n] : {std::pair{1, 1200}, {2, 1200}, {3, 1200}, {2, 6000}, {3, 6000}}) {
     World a, b;
-    build_heap(a, threads, true);
-    build_heap(b, threads, true);
+    build_heap(a, threads, true, n);
+    build_heap(b, threads, true, n);
     b.settings().fused_pass = false;
     for (int k = 0; k < 30; ++k) {
       a.run(10);
@@ -417,6 +419,8 @@ TEST(EngineMachinery, FusedPassGivesTheSameBits) {
     EXPECT_GT(a.fused_steps(), 150u) << "threads " << threads;
     EXPECT_EQ(b.fused_steps(), 0u);
     EXPECT_EQ(a.prediction_misses(), 0u);
+    if (n == 1200 && threads == 1) EXPECT_EQ(a.ring_rows(), std::size_t(n));
+    if (n == 6000) EXPECT_GT(a.ring_rows(), std::size_t(n) / 2) << "threads " << threads;
     EXPECT_GT(a.reorders(), 0u);
     EXPECT_EQ(a.reorders(), b.reorders());
     EXPECT_EQ(a.touching_pairs(), b.touching_pairs());

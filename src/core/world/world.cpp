@@ -337,7 +337,7 @@ std::size_t World::pair_rows(const Law& law, long lo, long hi, long own_lo, long
   const std::size_t stride = std::size_t(nlist_.stride());
   const Vec3* const X = p_.x.data();
   const double* const R = p_.radius.data();
-  const Kin* kin = kin_.data();
+  const KinView kin = tbuf_[tid].kin;
   Vec3* F = p_.f.data();
   Vec3* M = p_.t.data();
   int* C = p_.contacts.data();
@@ -488,8 +488,8 @@ std::size_t World::pair_rows_batched(long lo, long hi, long own_lo, long own_hi,
   const int lt = model_.layout().tangential, lr = model_.layout().rolling;
   const Vec3* const X = p_.x.data();
   const double* const R = p_.radius.data();
-  const Kin* const kin = kin_.data();
   ThreadBuffer& tb = tbuf_[tid];
+  const KinView kin = tb.kin;
   const HertzMindlinCoeffs c = fast_coeffs_[0];
   const bool rolling = Rolling && c.mur > 0;
   const double dt = dt_;
@@ -554,7 +554,7 @@ std::size_t World::pair_rows_batched(long lo, long hi, long own_lo, long own_hi,
         continue;
       }
       const std::uint32_t slot = nl.touch(*e);
-      __builtin_prefetch(kin + j);
+      __builtin_prefetch(&kin[j]);
       __builtin_prefetch(pool + std::size_t(slot) * stride);
       b.dx[nb] = dx;
       b.dy[nb] = dy;
@@ -586,6 +586,7 @@ void World::wall_forces_range(long lo, long hi, int tid, const WallPlaneScreen* 
   static thread_local std::vector<WallContactState> next;
   ContactGeometry g;
   ContactResult res;
+  const KinView kin = tbuf_[std::size_t(tid)].kin;
   Vec3* wf = wall_f_.data() + std::size_t(tid) * nw;
   Vec3* wt = wall_t_.data() + std::size_t(tid) * nw;
   // PlaneWall::find_contacts' own test, inline: most particles are far from every plane
@@ -614,7 +615,7 @@ void World::wall_forces_range(long lo, long hi, int tid, const WallPlaneScreen* 
     }
     const Vec3 xi = p_.x[i];
     const double ri = p_.radius[i];
-    const Kin& ki = kin_[i];
+    const Kin& ki = kin[i];
     const Vec3 vi(ki.v[0], ki.v[1], ki.v[2]), wi(ki.w[0], ki.w[1], ki.w[2]);
     next.clear();
     for (std::size_t wi_ = 0; wi_ < nw; ++wi_) {
@@ -686,7 +687,7 @@ void World::wall_forces_range(long lo, long hi, int tid, const WallPlaneScreen* 
 // First half kick and drift of velocity Verlet (free spheres), the packed copies of the pair loop,
 // the loads reset to gravity (preset) and the rebuild screens of the neighbour list. The update
 // is written with explicit fma so that kick_rows' prediction of it is exact to the bit.
-inline void World::drift_rows(long lo, long hi, bool preset, int& moved, int& moved_inner) {
+inline void World::drift_rows(long lo, long hi, bool preset, int& moved, int& moved_inner, const KinView* kin) {
   const double dt = dt_, h = 0.5 * dt_;
   const long n = long(p_.size());
   const std::vector<Vec3>& xb = nlist_.build_positions();
@@ -696,6 +697,7 @@ inline void World::drift_rows(long lo, long hi, bool preset, int& moved, int& mo
   const bool screen_inner = nlist_.inner_valid() && long(xin.size()) == n;
   const double lim2_inner = nlist_.inner_rebuild_distance2();
   const Vec3 g = settings_.gravity;
+  const KinView kv = kin ? *kin : KinView{kin_.data(), nullptr, 0, 0, 0};
   for (long i = lo; i < hi; ++i) {
     const double m = p_.mass[i], hm = h / m, hi_ = h / p_.inertia[i];
     const double* f = p_.f[i].data();
@@ -703,7 +705,7 @@ inline void World::drift_rows(long lo, long hi, bool preset, int& moved, int& mo
     double* v = p_.v[i].data();
     double* w = p_.w[i].data();
     double* x = p_.x[i].data();
-    Kin& k = kin_[i];
+    Kin& k = kv.at(std::size_t(i));
     const bool free = p_.body[i] < 0;
     for (int c = 0; c < 3; ++c) {
       double vc = v[c], wc = w[c];
@@ -827,13 +829,28 @@ void World::compute_forces(bool kick, bool fused) {
   forces_preset_ = false;
   nlist_.mark_pool_dirty();  // the pair loops write the history pool
   const bool profile = settings_.profile_phases && !fused;
-#pragma omp parallel num_threads(T) reduction(+ : touching) \
+  std::size_t ring_rows = 0;
+#pragma omp parallel num_threads(T) reduction(+ : touching, ring_rows) \
     reduction(| : flagged, next_build, next_inner, moved, moved_inner)
   {
     const int tid = omp_get_thread_num();
     const long lo = row_bounds_[tid], hi = row_bounds_[tid + 1];
     // zone: [lo, zl) may receive pairs of lower threads; [zl, hi) is the interior
     const long zl = zones_[2 * tid];
+    constexpr long kBlock = 256;  // rows per block of the fused sweep
+    {
+      // The fused sweep drifts at most kBlock + W rows ahead of the rows it finishes, so a ring
+      // of that many Kin never overwrites one still to be read.
+      ThreadBuffer& tb = tbuf_[tid];
+      tb.kin = KinView{kin_.data(), nullptr, 0, 0, 0};
+      std::size_t cap = 1;
+      while (cap < std::size_t(W + kBlock + 1)) cap <<= 1;
+      if (fused && cap < std::size_t(hi - zl)) {
+        if (tb.ring.size() != cap) tb.ring.resize(cap);
+        tb.kin = KinView{kin_.data(), tb.ring.data(), cap - 1, std::size_t(zl), std::size_t(hi - zl)};
+        ring_rows += std::size_t(hi - zl);
+      }
+    }
     auto pairs = [&](long a, long b) {
       if (a >= b) return;
       if (fast) {
@@ -871,13 +888,12 @@ void World::compute_forces(bool kick, bool fused) {
         drift_rows(lo, zl, true, moved, moved_inner);
 #pragma omp barrier
       }
-      constexpr long kBlock = 256;
       long drifted = zl, kicked = zl;  // next particle to drift / to finish, in [zl, hi)
       for (long b0 = lo; b0 < hi; b0 += kBlock) {
         const long b1 = std::min(b0 + kBlock, hi);
         const long d = std::min(b1 + W, hi);
         if (d > drifted) {
-          drift_rows(drifted, d, true, moved, moved_inner);
+          drift_rows(drifted, d, true, moved, moved_inner, &tb.kin);
           drifted = d;
         }
         pairs(b0, b1);
@@ -914,6 +930,7 @@ void World::compute_forces(bool kick, bool fused) {
       walls_[wi]->torque += wall_t_[std::size_t(t) * nw + wi];
     }
   touching_ = touching;
+  if (fused) ring_rows_ = ring_rows;
   stability_flag_ = flagged;
   if (fused && moved) {  // a particle passed the rebuild distance unforeseen: rebuild next step
     ++prediction_misses_;
@@ -1137,6 +1154,7 @@ std::size_t World::memory_bytes() const {
   std::size_t b = n * (5 * sizeof(Vec3) + 3 * sizeof(double) + 3 * sizeof(int) + 8);
   b += nlist_.memory_bytes() + k_self_.capacity() * 8;
   b += kin_.capacity() * sizeof(Kin);
+  for (const auto& tb : tbuf_) b += tb.ring.capacity() * sizeof(Kin);
   for (const auto& tb : tbuf_) b += tb.f.capacity() * sizeof(Vec3) * 2 + tb.c.capacity() * sizeof(int);
   for (const auto& h : wall_hist_) b += sizeof(h) + h.capacity() * sizeof(WallContactState);
   return b;

@@ -110,6 +110,8 @@ class World {
   // particle past only the inner list's distance makes the next step rebuild that list, uncounted.)
   std::uint64_t fused_steps() const { return fused_steps_; }
   std::uint64_t prediction_misses() const { return prediction_misses_; }
+  // Rows whose packed pair-loop copies the last fused pass kept in per-thread rings (KinView).
+  std::size_t ring_rows() const { return ring_rows_; }
   // Largest |j - i| of a listed pair (i, j): how far in storage order a particle's partners lie.
   long pair_window() const { return window_; }
   const PhaseTimes& phase_times() const { return phases_; }
@@ -162,6 +164,23 @@ class World {
   void restore_thread_rows(const std::vector<long>& rows);
 
  private:
+  // Packed per-particle data of the pair loop (refreshed every step from Particles): predicted
+  // velocities and mass in one 64-byte line. (The screen reads positions and radii from
+  // Particles itself: a packed copy cost a write stream per step and gained nothing.)
+  struct alignas(64) Kin {
+    double v[3], m, w[3], pad;
+  };
+  // Where the loops of one thread find particle j's Kin. In the fused pass a Kin is written by
+  // the drift and last read a window later, so a thread keeps its interior rows' Kin in a ring
+  // of a window's size that stays in cache, instead of streaming a 64-byte line per particle
+  // through memory every step; the other rows (and every row of the unfused pass) use kin_.
+  struct KinView {
+    const Kin* full = nullptr;
+    Kin* ring = nullptr;
+    std::size_t mask = 0, lo = 0, span = 0;  // rows [lo, lo + span) are at ring[row & mask]
+    Kin& at(std::size_t j) const { return j - lo < span ? ring[j & mask] : const_cast<Kin&>(full[j]); }
+    const Kin& operator[](std::size_t j) const { return at(j); }
+  };
   template <class T>
   T& touched(T& member) {
     predicted_ = false;
@@ -172,7 +191,8 @@ class World {
   void compute_forces(bool kick, bool fused = false);
   // First half kick and drift of free spheres [lo, hi), the packed copies, loads reset to gravity
   // (preset), and the rebuild screens against the list's build positions.
-  void drift_rows(long lo, long hi, bool preset, int& moved, int& moved_inner);
+  // kin: where the packed copies go (kin_ unless the fused pass's view says otherwise).
+  void drift_rows(long lo, long hi, bool preset, int& moved, int& moved_inner, const KinView* kin = nullptr);
   // Second half kick of [lo, hi), the instability screen and, with predict, the rebuild screens
   // of the next step's drift (computed exactly as drift_rows will).
   void kick_rows(long lo, long hi, bool predict, int& flagged, int& next_build, int& next_inner);
@@ -198,18 +218,14 @@ class World {
   template <bool Rolling>
   std::size_t pair_rows_batched(long lo, long hi, long own_lo, long own_hi, int tid);
 
-  // Packed per-particle data of the pair loop (refreshed every step from Particles): predicted
-  // velocities and mass in one 64-byte line. (The screen reads positions and radii from
-  // Particles itself: a packed copy cost a write stream per step and gained nothing.)
-  struct alignas(64) Kin {
-    double v[3], m, w[3], pad;
-  };
   // Per-thread accumulators for the rows of one thread's contiguous range that reach particles
   // of other threads: only the window [lo, hi) of such partners is kept, not all N.
   struct ThreadBuffer {
     long lo = 0, hi = 0;
     std::vector<Vec3> f, t;
     std::vector<int> c;
+    std::vector<Kin> ring;  // the fused pass's Kin of the interior rows (KinView)
+    KinView kin;            // this evaluation's view
   };
 
   WorldSettings settings_;
@@ -242,6 +258,7 @@ class World {
   bool predicted_ = false;
   int next_build_ = 1, next_inner_ = 1;
   std::uint64_t fused_steps_ = 0, prediction_misses_ = 0;
+  std::size_t ring_rows_ = 0;
   PhaseTimes phases_;
   double dt_ = 0, time_ = 0, gap_ = 0;
   std::uint64_t steps_ = 0;
