@@ -202,6 +202,46 @@ inline void sub3(Vec3& a, const double* b) {
   a[2] -= b[2];
 }
 
+// The pairs of inner row i (pi: its position and radius) whose surfaces are within gap:
+// touching(e, j, dx, dy, dz, dist2) for each, in row order, after every pair of the row has
+// been screened: a pair that starts touching gets a pool slot (history zero), one that
+// separated has its history forgotten. The screen marks a chunk's touching pairs in a mask
+// instead of branching pair by pair: about one pair in five touches, in no pattern a predictor
+// learns, and each mispredicted branch also cut short the overlap of the partners' loads. Only
+// a pair that starts or stops touching (rare) takes a branch of its own.
+template <class Touching>
+inline void screen_row(NeighborList& nl, NeighborList::InnerPair* row, std::uint32_t len, const PosRad& pi,
+                       const Vec3* X, const double* R, double gap, Touching&& touching) {
+  for (std::uint32_t c0 = 0; c0 < len; c0 += 64) {
+    NeighborList::InnerPair* const e0 = row + c0;
+    const std::uint32_t m = std::min<std::uint32_t>(64, len - c0);
+    std::uint64_t mask = 0;
+    for (std::uint32_t k = 0; k < m; ++k) {
+      NeighborList::InnerPair& e = e0[k];
+      const std::uint32_t ref = e.ref;
+      const PosRad pj = pos_rad(X, R, e.j);
+      const double dx = pi.x - pj.x, dy = pi.y - pj.y, dz = pi.z - pj.z;
+      const double dist2 = dx * dx + dy * dy + dz * dz;
+      const double reach = pi.r + pj.r + gap;
+      const bool touch = !(dist2 >= reach * reach);
+      const bool live = !(ref & NeighborList::kFlags);  // the pair holds live history
+      if (touch != live) {
+        if (touch) nl.touch(e);
+        else nl.release(e);
+      }
+      mask |= std::uint64_t(touch) << k;
+    }
+    while (mask) {  // the marked pairs again (their data now in cache), the same arithmetic
+      NeighborList::InnerPair& e = e0[__builtin_ctzll(mask)];
+      mask &= mask - 1;
+      const std::uint32_t j = e.j;
+      const PosRad pj = pos_rad(X, R, j);
+      const double dx = pi.x - pj.x, dy = pi.y - pj.y, dz = pi.z - pj.z;
+      touching(e, j, dx, dy, dz, dx * dx + dy * dy + dz * dz);
+    }
+  }
+}
+
 }  // namespace
 
 void World::refresh_packed() {
@@ -347,45 +387,36 @@ std::size_t World::pair_rows(const Law& law, long lo, long hi, long own_lo, long
   PairOut o;
   NeighborList::InnerPair* const inner = nlist_.inner_pairs();
   const std::uint32_t* const ioff = nlist_.inner_offsets();
+  auto pj_of = [&](std::size_t j) { return pos_rad(X, R, j); };
   for (long li = lo; li < hi; ++li) {
     const std::size_t i = std::size_t(li);
     const PosRad pi = pos_rad(X, R, i);
     const Kin& ki = kin[i];
     double fi[3] = {0, 0, 0}, ti[3] = {0, 0, 0};
     int ci = 0;
-    NeighborList::InnerPair* e = inner + ioff[i];
-    NeighborList::InnerPair* const eend = inner + ioff[i + 1];
-    for (; e != eend; ++e) {
-      const std::size_t j = e->j;
-      const PosRad pj = pos_rad(X, R, j);
-      const double dx = pi.x - pj.x, dy = pi.y - pj.y, dz = pi.z - pj.z;
-      const double dist2 = dx * dx + dy * dy + dz * dz;
-      const double reach = pi.r + pj.r + law.gap;
-      if (dist2 >= reach * reach) {  // separated: forget the history
-        nl.release(*e);
-        continue;
-      }
-      double* h = pool + std::size_t(nl.touch(*e)) * stride;
-      if (!law.eval(i, j, pi, pj, ki, kin[j], dx, dy, dz, dist2, h, o)) {
-        nl.release(*e);
-        continue;
-      }
-      for (int c = 0; c < 3; ++c) {
-        fi[c] += o.f[c];
-        ti[c] += o.ti[c];
-      }
-      ci += o.touch;
-      if (j - std::size_t(own_lo) < span) {
-        sub3(F[j], o.f);
-        add3(M[j], o.tj);
-        C[j] += o.touch;
-      } else {
-        const std::size_t b = j - std::size_t(tb.lo);
-        sub3(tb.f[b], o.f);
-        add3(tb.t[b], o.tj);
-        tb.c[b] += o.touch;
-      }
-    }
+    screen_row(nl, inner + ioff[i], ioff[i + 1] - ioff[i], pi, X, R, law.gap,
+               [&](NeighborList::InnerPair& e, std::size_t j, double dx, double dy, double dz, double dist2) {
+                 double* h = pool + std::size_t(e.ref) * stride;  // (touching: a slot)
+                 if (!law.eval(i, j, pi, pj_of(j), ki, kin[j], dx, dy, dz, dist2, h, o)) {
+                   nl.release(e);
+                   return;
+                 }
+                 for (int c = 0; c < 3; ++c) {
+                   fi[c] += o.f[c];
+                   ti[c] += o.ti[c];
+                 }
+                 ci += o.touch;
+                 if (j - std::size_t(own_lo) < span) {
+                   sub3(F[j], o.f);
+                   add3(M[j], o.tj);
+                   C[j] += o.touch;
+                 } else {
+                   const std::size_t b = j - std::size_t(tb.lo);
+                   sub3(tb.f[b], o.f);
+                   add3(tb.t[b], o.tj);
+                   tb.c[b] += o.touch;
+                 }
+               });
     add3(F[i], fi);
     add3(M[i], ti);
     C[i] += ci;
@@ -503,7 +534,6 @@ std::size_t World::pair_rows_batched(long lo, long hi, long own_lo, long own_hi,
   int nb = 0;
   std::size_t touching = 0;
   const std::uint32_t* const ioff = nlist_.inner_offsets();
-  const NeighborList::InnerPair* const inner_end = inner + nlist_.inner_size();
   // The partners' kinematics and history are gathered when the batch is full, not when a pair
   // is found touching: the screen prefetches them, so that their cache misses overlap with the
   // rest of the screening instead of stalling it one pair at a time.
@@ -511,7 +541,9 @@ std::size_t World::pair_rows_batched(long lo, long hi, long own_lo, long own_hi,
     for (int l = 0; l < nb; ++l) {
       const Kin& ki = kin[bi[l]];
       const Kin& kj = kin[bj[l]];
-      const double ri = b.ri[l], rj = b.rj[l];
+      const double ri = R[bi[l]], rj = R[bj[l]];
+      b.ri[l] = ri;
+      b.rj[l] = rj;
       const double* h = pool + std::size_t(inner[bk[l]].ref) * stride;  // (touched: a slot)
       b.mi[l] = ki.m;
       b.mj[l] = kj.m;
@@ -536,37 +568,20 @@ std::size_t World::pair_rows_batched(long lo, long hi, long own_lo, long own_hi,
     touching += evaluate_batch<Rolling>(c, dt, b, bi, bj, bk, nb, sink);
     nb = 0;
   };
-  constexpr long kAhead = 16;  // inner pairs ahead whose partner position is prefetched
   for (long li = lo; li < hi; ++li) {
     const std::size_t i = std::size_t(li);
     const PosRad pi = pos_rad(X, R, i);
-    NeighborList::InnerPair* e = inner + ioff[i];
-    NeighborList::InnerPair* const eend = inner + ioff[i + 1];
-    for (; e != eend; ++e) {
-      if (e + kAhead < inner_end) __builtin_prefetch(X + e[kAhead].j);
-      const std::size_t j = e->j;
-      const PosRad pj = pos_rad(X, R, j);
-      const double dx = pi.x - pj.x, dy = pi.y - pj.y, dz = pi.z - pj.z;
-      const double dist2 = dx * dx + dy * dy + dz * dz;
-      const double reach = pi.r + pj.r;
-      if (dist2 >= reach * reach) {  // separated: forget the history
-        nl.release(*e);
-        continue;
-      }
-      const std::uint32_t slot = nl.touch(*e);
-      __builtin_prefetch(&kin[j]);
-      __builtin_prefetch(pool + std::size_t(slot) * stride);
-      b.dx[nb] = dx;
-      b.dy[nb] = dy;
-      b.dz[nb] = dz;
-      b.d2[nb] = dist2;
-      b.ri[nb] = pi.r;
-      b.rj[nb] = pj.r;
-      bi[nb] = std::uint32_t(i);
-      bj[nb] = std::uint32_t(j);
-      bk[nb] = std::uint32_t(e - inner);
-      if (++nb == kCap) flush();
-    }
+    screen_row(nl, inner + ioff[i], ioff[i + 1] - ioff[i], pi, X, R, 0.0,
+               [&](NeighborList::InnerPair& e, std::uint32_t j, double dx, double dy, double dz, double dist2) {
+                 b.dx[nb] = dx;
+                 b.dy[nb] = dy;
+                 b.dz[nb] = dz;
+                 b.d2[nb] = dist2;
+                 bi[nb] = std::uint32_t(i);
+                 bj[nb] = j;
+                 bk[nb] = std::uint32_t(&e - inner);
+                 if (++nb == kCap) flush();
+               });
   }
   if (nb) flush();
   return touching;
