@@ -70,6 +70,11 @@ TEST(TriaxialConfig, YamlRoundTripAndNamedErrors) {
             std::string::npos);
   EXPECT_NE(message("{confinement: {lateral: balloon}}").find("confinement.lateral"), std::string::npos);
   EXPECT_NE(message("{sample: {d_max: 0.02}}").find("sample.d_max"), std::string::npos);
+  EXPECT_NE(message("{sample: {particles: 7}}").find("sample.particles: must be 0"), std::string::npos);
+  EXPECT_NE(message("{sample: {height: 0.003, diameter: 0.02, d_min: 0.004, d_max: 0.004}}").find("sample.particles"),
+            std::string::npos)
+      << "a cell that holds fewer than 20 spheres at the porosity";
+  EXPECT_EQ(message("{sample: {particles: 20}}"), "no error");
   EXPECT_NE(message("{contact: {bond: glue}}").find("contact.bond"), std::string::npos);
   EXPECT_NE(message("{bond: {normal_strength: -1}}").find("bond.normal_strength"), std::string::npos);
   TriaxialConfig e = tiny();

@@ -27,6 +27,7 @@
 #include "geometry/wall.hpp"
 #include "io/vtk.hpp"
 #include "protocols/process_batch.hpp"
+#include "protocols/tool_batch.hpp"
 #include "world/clumps.hpp"
 #include "world/insertion.hpp"
 #include "world/size_distribution.hpp"
@@ -1380,89 +1381,12 @@ AorResult run_angle_of_repose(const AorConfig& config, const AorProgressFn& prog
 // ================================================================================== batches
 std::vector<AorResult> run_angle_of_repose_batch(const std::vector<AorConfig>& configs, int max_processes,
                                                  const AorBatchProgressFn& progress) {
-  std::vector<AorResult> results(configs.size());
-  if (configs.empty()) return results;
-  std::vector<std::string> searched;
-  const std::string tool = find_aor_tool(&searched);
-  if (tool.empty()) {
-    std::string where;
-    for (const auto& s : searched) where += (where.empty() ? "" : ", ") + s;
-    for (auto& r : results)
-      r.error = "regolith_aor executable not found (looked at: " + where + "); set REGOLITH_BIN_DIR";
-    return results;
-  }
-  const char* tmpenv = std::getenv("TMPDIR");
-  std::string templ = std::string(tmpenv && *tmpenv ? tmpenv : "/tmp") + "/regolith_aor_batch_XXXXXX";
-  std::vector<char> buf(templ.begin(), templ.end());
-  buf.push_back('\0');
-  if (!::mkdtemp(buf.data())) {
-    for (auto& r : results) r.error = std::string("batch: cannot create a temporary folder: ") + std::strerror(errno);
-    return results;
-  }
-  const std::string tmp(buf.data());
-  std::vector<ProcessJob> jobs;
-  std::vector<std::size_t> job_run;  // job -> config index
-  for (std::size_t i = 0; i < configs.size(); ++i) {
-    try {
-      configs[i].validate();
-    } catch (const std::exception& e) {
-      results[i].error = e.what();
-      continue;
-    }
-    const std::string cfg = tmp + "/run_" + std::to_string(i) + ".yaml";
-    std::ofstream f(cfg);
-    f << configs[i].to_yaml();
-    f.close();
-    ProcessJob j;
-    j.argv = {tool, cfg, "--result-file", tmp + "/result_" + std::to_string(i) + ".yaml", "--progress-lines",
-              "--quiet"};
-    jobs.push_back(std::move(j));
-    job_run.push_back(i);
-  }
-  ProcessBatchOptions opt;
-  opt.max_processes = max_processes;
-  opt.tail_bytes = 8192;
-  auto on_line = [&](std::size_t job, const std::string& line) {
-    AorProgress p;
-    if (progress && parse_aor_progress_line(line, p)) progress(job_run[job], p);
-  };
-  std::vector<ProcessOutcome> outcomes;
-  try {
-    outcomes = run_process_batch(jobs, opt, on_line);
-  } catch (...) {
-    std::error_code ec;
-    fs::remove_all(tmp, ec);
-    throw;
-  }
-  for (std::size_t j = 0; j < jobs.size(); ++j) {
-    const std::size_t i = job_run[j];
-    const ProcessOutcome& o = outcomes[j];
-    const std::string rf = tmp + "/result_" + std::to_string(i) + ".yaml";
-    AorResult r;
-    bool have = false;
-    if (o.started && fs::exists(rf)) {
-      try {
-        r = read_aor_result_yaml(rf);
-        have = true;
-      } catch (const std::exception& e) {
-        r.error = e.what();
-      }
-    }
-    if (!have || !o.success()) {
-      r.ok = false;
-      std::string why = "run " + std::to_string(i) + ": regolith_aor " + o.describe();
-      if (!r.error.empty()) why += ": " + r.error;
-      const std::string tail = last_lines(o.stderr_tail);
-      if (!tail.empty()) why += "\nstderr: " + tail;
-      r.error = why;
-    }
-    results[i] = std::move(r);
-  }
-  if (!std::getenv("REGOLITH_KEEP_BATCH_FILES")) {
-    std::error_code ec;
-    fs::remove_all(tmp, ec);
-  }
-  return results;
+  ToolBatchSpec spec;
+  spec.tool_name = "regolith_aor";
+  spec.tool = find_aor_tool(&spec.searched);
+  spec.max_processes = max_processes;
+  return run_tool_batch<AorResult, AorConfig, AorProgress>(configs, spec, parse_aor_progress_line, progress,
+                                                          read_aor_result_yaml);
 }
 
 }  // namespace regolith

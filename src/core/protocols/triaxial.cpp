@@ -26,6 +26,7 @@
 #include "geometry/cylinder_wall.hpp"
 #include "geometry/wall.hpp"
 #include "protocols/process_batch.hpp"
+#include "protocols/tool_batch.hpp"
 #include "world/insertion.hpp"
 #include "world/size_distribution.hpp"
 #include "world/world.hpp"
@@ -178,10 +179,6 @@ SizeDistribution config_psd(const TriaxialConfig& c) {
     bad("sample.size_distribution", std::string("not valid YAML: ") + e.what());
   }
   return SizeDistribution::from_yaml(n, "sample.size_distribution");
-}
-
-std::string last_lines(const std::string& s, std::size_t max_chars = 1500) {
-  return s.size() <= max_chars ? s : s.substr(s.size() - max_chars);
 }
 
 }  // namespace
@@ -459,6 +456,17 @@ double TriaxialConfig::get_parameter(const std::string& name) const {
   return *r.d;
 }
 
+namespace {
+// The sample's sphere count: sample.particles, or (0) the count that fills the cell at the
+// configured porosity with spheres of the size distribution's mean volume.
+std::size_t sample_sphere_count(const TriaxialConfig& c, const SizeDistribution& psd) {
+  if (c.particles) return c.particles;
+  const double R = 0.5 * c.diameter;
+  const double vcell = kPi * R * R * c.height, vmean = kPi / 6 * psd.moment(3);
+  return std::size_t(std::lround((1 - c.porosity) * vcell / vmean));
+}
+}  // namespace
+
 void TriaxialConfig::validate() const {
   positive(height, "sample.height", "m");
   positive(diameter, "sample.diameter", "m");
@@ -469,6 +477,9 @@ void TriaxialConfig::validate() const {
   const SizeDistribution psd = config_psd(*this);
   require(psd.max() < 0.25 * diameter, "sample.d_max",
           "the largest sphere must be below a quarter of the sample diameter");
+  require(sample_sphere_count(*this, psd) >= 20, "sample.particles",
+          particles ? "must be 0 (from the porosity) or at least 20"
+                    : "the cell holds fewer than 20 spheres at this porosity and size distribution");
   material.validate("material");
   particle_particle.validate("particle_particle");
   platen.validate("platen");
@@ -673,9 +684,7 @@ class Runner {
     const double R = 0.5 * c_.diameter, H = c_.height;
     const double vcell = kPi * R * R * H;
     const double vmean = kPi / 6 * psd_.moment(3);
-    std::size_t n = c_.particles;
-    if (n == 0) n = std::size_t(std::lround((1 - c_.porosity) * vcell / vmean));
-    if (n < 20) bad("sample.particles", "fewer than 20 particles: the sample is too small for its spheres");
+    const std::size_t n = sample_sphere_count(c_, psd_);  // (validate() refused fewer than 20)
     d50_ = psd_.d50();
     vmean_ = vmean;
     // the random fill at initial_scale of the final radii
@@ -1527,87 +1536,13 @@ std::string find_triaxial_tool(std::vector<std::string>* searched) {
 
 std::vector<TriaxialResult> run_triaxial_batch(const std::vector<TriaxialConfig>& configs, int max_processes,
                                                const TriaxialBatchProgressFn& progress) {
-  std::vector<TriaxialResult> results(configs.size());
-  if (configs.empty()) return results;
-  std::vector<std::string> searched;
-  const std::string tool = find_triaxial_tool(&searched);
-  if (tool.empty()) {
-    std::string where;
-    for (const auto& s : searched) where += (where.empty() ? "" : ", ") + s;
-    for (auto& r : results)
-      r.error = "regolith_triaxial executable not found (looked at: " + where + "); set REGOLITH_BIN_DIR";
-    return results;
-  }
-  const char* tmpenv = std::getenv("TMPDIR");
-  std::string templ = std::string(tmpenv && *tmpenv ? tmpenv : "/tmp") + "/regolith_triaxial_batch_XXXXXX";
-  std::vector<char> buf(templ.begin(), templ.end());
-  buf.push_back('\0');
-  if (!::mkdtemp(buf.data())) {
-    for (auto& r : results) r.error = std::string("batch: cannot create a temporary folder: ") + std::strerror(errno);
-    return results;
-  }
-  const std::string tmp(buf.data());
-  std::vector<ProcessJob> jobs;
-  std::vector<std::size_t> job_run;
-  for (std::size_t i = 0; i < configs.size(); ++i) {
-    try {
-      configs[i].validate();
-    } catch (const std::exception& e) {
-      results[i].error = e.what();
-      continue;
-    }
-    const std::string cfg = tmp + "/run_" + std::to_string(i) + ".yaml";
-    std::ofstream(cfg) << configs[i].to_yaml();
-    ProcessJob j;
-    j.argv = {tool, cfg, "--result-file", tmp + "/result_" + std::to_string(i) + ".yaml", "--progress-lines", "--quiet",
-              "--single"};
-    jobs.push_back(std::move(j));
-    job_run.push_back(i);
-  }
-  ProcessBatchOptions opt;
-  opt.max_processes = max_processes;
-  opt.tail_bytes = 8192;
-  auto on_line = [&](std::size_t job, const std::string& line) {
-    TriaxialProgress p;
-    if (progress && parse_triaxial_progress_line(line, p)) progress(job_run[job], p);
-  };
-  std::vector<ProcessOutcome> outcomes;
-  try {
-    outcomes = run_process_batch(jobs, opt, on_line);
-  } catch (...) {
-    std::error_code ec;
-    fs::remove_all(tmp, ec);
-    throw;
-  }
-  for (std::size_t j = 0; j < jobs.size(); ++j) {
-    const std::size_t i = job_run[j];
-    const ProcessOutcome& o = outcomes[j];
-    const std::string rf = tmp + "/result_" + std::to_string(i) + ".yaml";
-    TriaxialResult r;
-    bool have = false;
-    if (o.started && fs::exists(rf)) {
-      try {
-        r = read_triaxial_result_yaml(rf);
-        have = true;
-      } catch (const std::exception& e) {
-        r.error = e.what();
-      }
-    }
-    if (!have || !o.success()) {
-      r.ok = false;
-      std::string why = "run " + std::to_string(i) + ": regolith_triaxial " + o.describe();
-      if (!r.error.empty()) why += ": " + r.error;
-      const std::string tail = last_lines(o.stderr_tail);
-      if (!tail.empty()) why += "\nstderr: " + tail;
-      r.error = why;
-    }
-    results[i] = std::move(r);
-  }
-  if (!std::getenv("REGOLITH_KEEP_BATCH_FILES")) {
-    std::error_code ec;
-    fs::remove_all(tmp, ec);
-  }
-  return results;
+  ToolBatchSpec spec;
+  spec.tool_name = "regolith_triaxial";
+  spec.tool = find_triaxial_tool(&spec.searched);
+  spec.extra_args = {"--single"};
+  spec.max_processes = max_processes;
+  return run_tool_batch<TriaxialResult, TriaxialConfig, TriaxialProgress>(configs, spec, parse_triaxial_progress_line,
+                                                                          progress, read_triaxial_result_yaml);
 }
 
 }  // namespace regolith

@@ -1,0 +1,67 @@
+#include "protocols/tool_batch.hpp"
+
+#include <stdlib.h>
+
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+namespace regolith::tool_batch {
+
+namespace fs = std::filesystem;
+
+std::string make_folder(const std::string& tool_name, std::string* error) {
+  const char* tmpenv = std::getenv("TMPDIR");
+  const std::string templ = std::string(tmpenv && *tmpenv ? tmpenv : "/tmp") + "/" + tool_name + "_batch_XXXXXX";
+  std::vector<char> buf(templ.begin(), templ.end());
+  buf.push_back('\0');
+  if (!::mkdtemp(buf.data())) {
+    *error = std::string("batch: cannot create a temporary folder: ") + std::strerror(errno);
+    return {};
+  }
+  return std::string(buf.data());
+}
+
+void remove_folder(const std::string& dir) {
+  if (std::getenv("REGOLITH_KEEP_BATCH_FILES")) return;
+  std::error_code ec;
+  fs::remove_all(dir, ec);
+}
+
+bool write_config(const std::string& path, const std::string& yaml, std::string* error) {
+  std::ofstream f(path);
+  f << yaml;
+  f.close();
+  if (f) return true;
+  *error = "batch: cannot write " + path;
+  return false;
+}
+
+std::string describe_failure(std::size_t run, const std::string& tool_name, const ProcessOutcome& o,
+                             const std::string& read_error) {
+  std::string why = "run " + std::to_string(run) + ": " + tool_name + " " + o.describe();
+  if (!read_error.empty()) why += ": " + read_error;
+  // the last lines of its stderr, trimmed
+  std::string t = o.stderr_tail;
+  const auto a = t.find_first_not_of(" \t\r\n");
+  t = a == std::string::npos ? std::string() : t.substr(a, t.find_last_not_of(" \t\r\n") - a + 1);
+  constexpr std::size_t kMax = 1500;
+  if (t.size() > kMax) t = "..." + t.substr(t.size() - kMax);
+  if (!t.empty()) why += "\nstderr: " + t;
+  return why;
+}
+
+bool file_exists(const std::string& path) {
+  std::error_code ec;
+  return fs::exists(path, ec);
+}
+
+std::string not_found(const ToolBatchSpec& spec) {
+  std::string where;
+  for (const auto& s : spec.searched) where += (where.empty() ? "" : ", ") + s;
+  return spec.tool_name + " executable not found (looked at: " + where + "); set REGOLITH_BIN_DIR";
+}
+
+}  // namespace regolith::tool_batch
