@@ -178,12 +178,33 @@ void NeighborList::build(const Particles& p) {
   flush_pool();
   pool_used_ = 0;  // its keys index the list being replaced
   const std::size_t n = p.size();
+  // Bounds and largest radius, in four independent lanes (one chain of max over N particles
+  // was a quarter of this function's time).
+  double rm[4] = {0, 0, 0, 0}, l[4][3], h[4][3];
+  for (int a = 0; a < 4; ++a)
+    for (int c = 0; c < 3; ++c) {
+      l[a][c] = 1e300;
+      h[a][c] = -1e300;
+    }
+  auto take = [&](int a, std::size_t i) {
+    rm[a] = std::max(rm[a], p.radius[i]);
+    for (int c = 0; c < 3; ++c) {
+      l[a][c] = std::min(l[a][c], p.x[i][c]);
+      h[a][c] = std::max(h[a][c], p.x[i][c]);
+    }
+  };
+  std::size_t i4 = 0;
+  for (; i4 + 4 <= n; i4 += 4)
+    for (int a = 0; a < 4; ++a) take(a, i4 + std::size_t(a));
+  for (; i4 < n; ++i4) take(0, i4);
   double rmax = 0;
   Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
-  for (std::size_t i = 0; i < n; ++i) {
-    rmax = std::max(rmax, p.radius[i]);
-    lo = lo.cwiseMin(p.x[i]);
-    hi = hi.cwiseMax(p.x[i]);
+  for (int a = 0; a < 4; ++a) {
+    rmax = std::max(rmax, rm[a]);
+    for (int c = 0; c < 3; ++c) {
+      lo[c] = std::min(lo[c], l[a][c]);
+      hi[c] = std::max(hi[c], h[a][c]);
+    }
   }
   std::vector<std::uint32_t> new_offset(n + 1, 0), new_partner;
   if (n == 0) {
@@ -226,7 +247,8 @@ void NeighborList::build(const Particles& p) {
     for (std::size_t i = 0; i < n; ++i) cell_items_[fill[cell_of_[i]]++] = std::uint32_t(i);
   }
   const double extra = gap_ + skin_;
-  // visit(i, fn): every partner j > i within cut-off, not of the same clump.
+  // visit(i, sink): every partner j > i within cut-off, not of the same clump, appended through
+  // sink (Sink below).
   auto visit = [&](std::size_t i, auto&& fn) {
     const std::uint32_t c = cell_of_[i];
     const int cx = int(c % nc.x()), cy = int((c / nc.x()) % nc.y()), cz = int(c / (nc.x() * nc.y()));
@@ -244,15 +266,23 @@ void NeighborList::build(const Particles& p) {
           const int x = cx + dx;
           if (x < 0 || x >= nc.x()) continue;
           const std::size_t cc = (std::size_t(z) * nc.y() + y) * nc.x() + x;
-          for (std::uint32_t k = cell_start_[cc]; k < cell_start_[cc + 1]; ++k) {
+          // every candidate is written and kept by advancing the count, not by a branch: the
+          // tests below pass in no pattern a branch predictor learns
+          const std::uint32_t k0 = cell_start_[cc], k1 = cell_start_[cc + 1];
+          std::uint32_t* const out = fn(k1 - k0);
+          std::uint32_t kept = 0;
+          for (std::uint32_t k = k0; k < k1; ++k) {
             const std::uint32_t j = cell_items_[k];
             // listed in the row of the smaller id (index breaks ties of duplicate ids)
             const std::uint64_t idj = p.id[j];
-            if (idj < idi || (idj == idi && j <= i)) continue;
-            if (bi >= 0 && p.body[j] == bi) continue;
+            const bool order = idj > idi || (idj == idi && j > i);
+            const bool other_body = bi < 0 || p.body[j] != bi;
             const double cut = ri + p.radius[j] + extra;
-            if ((p.x[j] - xi).squaredNorm() < cut * cut) fn(j);
+            const bool near = (p.x[j] - xi).squaredNorm() < cut * cut;
+            out[kept] = j;
+            kept += std::uint32_t(order & other_body & near);
           }
+          fn.kept(kept);
         }
       }
     }
@@ -272,12 +302,22 @@ void NeighborList::build(const Particles& p) {
     const int tid = omp_get_thread_num(), nt = omp_get_num_threads();
     const long lo = ln * tid / nt, hi = ln * (tid + 1) / nt;
     std::vector<std::uint32_t>& buf = found_[std::size_t(tid)];
-    buf.clear();
+    // the sink of visit(): room for a cell's candidates at the end of buf, then how many stayed
+    struct Sink {
+      std::vector<std::uint32_t>& buf;
+      std::size_t used;
+      std::uint32_t* operator()(std::uint32_t room) {
+        if (buf.size() < used + room) buf.resize(std::max(2 * buf.size(), used + room + 64));
+        return buf.data() + used;
+      }
+      void kept(std::uint32_t k) { used += k; }
+    } sink{buf, 0};
     for (long i = lo; i < hi; ++i) {
-      const std::size_t at = buf.size();
-      visit(std::size_t(i), [&](std::uint32_t j) { buf.push_back(j); });
-      new_offset[std::size_t(i) + 1] = std::uint32_t(buf.size() - at);
+      const std::size_t at = sink.used;
+      visit(std::size_t(i), sink);
+      new_offset[std::size_t(i) + 1] = std::uint32_t(sink.used - at);
     }
+    buf.resize(sink.used);
 #pragma omp barrier
 #pragma omp master
     {  // (the calling thread allocates: from another thread's malloc arena the new list would
