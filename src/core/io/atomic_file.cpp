@@ -1,5 +1,7 @@
 #include "io/atomic_file.hpp"
 
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
@@ -12,7 +14,8 @@ void write_file_atomically(const std::string& path, const std::string& text, con
   std::error_code ec;
   const fs::path p(path);
   if (p.has_parent_path()) fs::create_directories(p.parent_path(), ec);
-  const std::string tmp = path + ".tmp";
+  // (the process id in the name: two processes writing one path never share a temporary file)
+  const std::string tmp = path + ".tmp" + std::to_string(::getpid());
   {
     std::ofstream f(tmp, std::ios::trunc);
     if (!f) throw std::runtime_error(what + ": cannot write '" + path + "'");

@@ -9,6 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "io/atomic_file.hpp"
 #include "world/world.hpp"
 
 namespace regolith {
@@ -285,14 +286,10 @@ void write_walls_legacy(const World& w, const std::string& path, double resoluti
 
 namespace {
 // Written beside the target and renamed over it, so a reader never sees a half-written index.
+// (text ends with a newline; write_file_atomically adds its own)
 void replace_file(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  std::ofstream f = open_out(tmp);
-  f << text;
-  close_checked(f, tmp);
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) throw std::runtime_error("vtk: cannot replace '" + path + "': " + ec.message());
+  const bool nl = !text.empty() && text.back() == '\n';
+  write_file_atomically(path, nl ? text.substr(0, text.size() - 1) : text, "vtk");
 }
 
 std::string xml_escape(const std::string& s) {

@@ -25,6 +25,7 @@
 #include "geometry/cone_wall.hpp"
 #include "geometry/cylinder_wall.hpp"
 #include "geometry/wall.hpp"
+#include "io/atomic_file.hpp"
 #include "io/vtk.hpp"
 #include "protocols/process_batch.hpp"
 #include "protocols/tool_batch.hpp"
@@ -726,16 +727,7 @@ void write_aor_result_yaml(const AorResult& r, const std::string& path) {
   e << YAML::EndSeq;
   e << YAML::EndMap;
   e << YAML::EndMap;
-  const fs::path fp(path);
-  if (fp.has_parent_path()) fs::create_directories(fp.parent_path());
-  const std::string tmp = path + ".tmp" + std::to_string(::getpid());
-  {
-    std::ofstream f(tmp);
-    if (!f) throw std::runtime_error(path + ": cannot write the result file");
-    f << e.c_str() << "\n";
-    if (!f) throw std::runtime_error(path + ": write failed");
-  }
-  fs::rename(tmp, path);  // readers never see half a file
+  write_file_atomically(path, e.c_str(), "angle-of-repose result");  // readers never see half a file
 }
 
 AorResult read_aor_result_yaml(const std::string& path) {
