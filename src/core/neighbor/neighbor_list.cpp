@@ -249,7 +249,7 @@ void NeighborList::build(const Particles& p) {
   const double extra = gap_ + skin_;
   // visit(i, sink): every partner j > i within cut-off, not of the same clump, appended through
   // sink (Sink below).
-  auto visit = [&](std::size_t i, auto&& fn) {
+  auto visit = [&](std::size_t i, auto&& sink) {
     const std::uint32_t c = cell_of_[i];
     const int cx = int(c % nc.x()), cy = int((c / nc.x()) % nc.y()), cz = int(c / (nc.x() * nc.y()));
     const Vec3 xi = p.x[i];
@@ -269,7 +269,7 @@ void NeighborList::build(const Particles& p) {
           // every candidate is written and kept by advancing the count, not by a branch: the
           // tests below pass in no pattern a branch predictor learns
           const std::uint32_t k0 = cell_start_[cc], k1 = cell_start_[cc + 1];
-          std::uint32_t* const out = fn(k1 - k0);
+          std::uint32_t* const out = sink(k1 - k0);
           std::uint32_t kept = 0;
           for (std::uint32_t k = k0; k < k1; ++k) {
             const std::uint32_t j = cell_items_[k];
@@ -282,7 +282,7 @@ void NeighborList::build(const Particles& p) {
             out[kept] = j;
             kept += std::uint32_t(order & other_body & near);
           }
-          fn.kept(kept);
+          sink.kept(kept);
         }
       }
     }

@@ -3,7 +3,6 @@
 // progress-line formats of the regolith_aor tool, and the process-parallel batch runner.
 #include "protocols/angle_of_repose.hpp"
 
-#include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -12,7 +11,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <limits>

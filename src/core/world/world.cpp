@@ -203,7 +203,7 @@ inline void sub3(Vec3& a, const double* b) {
 }
 
 // The pairs of inner row i (pi: its position and radius) whose surfaces are within gap:
-// touching(e, j, dx, dy, dz, dist2) for each, in row order, after every pair of the row has
+// touching(e, j, pj, dx, dy, dz, dist2) for each (pj: j's position and radius), in row order, after every pair of the row has
 // been screened: a pair that starts touching gets a pool slot (history zero), one that
 // separated has its history forgotten. The screen marks a chunk's touching pairs in a mask
 // instead of branching pair by pair: about one pair in five touches, in no pattern a predictor
@@ -237,7 +237,7 @@ inline void screen_row(NeighborList& nl, NeighborList::InnerPair* row, std::uint
       const std::uint32_t j = e.j;
       const PosRad pj = pos_rad(X, R, j);
       const double dx = pi.x - pj.x, dy = pi.y - pj.y, dz = pi.z - pj.z;
-      touching(e, j, dx, dy, dz, dx * dx + dy * dy + dz * dz);
+      touching(e, j, pj, dx, dy, dz, dx * dx + dy * dy + dz * dz);
     }
   }
 }
@@ -387,7 +387,6 @@ std::size_t World::pair_rows(const Law& law, long lo, long hi, long own_lo, long
   PairOut o;
   NeighborList::InnerPair* const inner = nlist_.inner_pairs();
   const std::uint32_t* const ioff = nlist_.inner_offsets();
-  auto pj_of = [&](std::size_t j) { return pos_rad(X, R, j); };
   for (long li = lo; li < hi; ++li) {
     const std::size_t i = std::size_t(li);
     const PosRad pi = pos_rad(X, R, i);
@@ -395,9 +394,10 @@ std::size_t World::pair_rows(const Law& law, long lo, long hi, long own_lo, long
     double fi[3] = {0, 0, 0}, ti[3] = {0, 0, 0};
     int ci = 0;
     screen_row(nl, inner + ioff[i], ioff[i + 1] - ioff[i], pi, X, R, law.gap,
-               [&](NeighborList::InnerPair& e, std::size_t j, double dx, double dy, double dz, double dist2) {
+               [&](NeighborList::InnerPair& e, std::size_t j, const PosRad& pj, double dx, double dy, double dz,
+                   double dist2) {
                  double* h = pool + std::size_t(e.ref) * stride;  // (touching: a slot)
-                 if (!law.eval(i, j, pi, pj_of(j), ki, kin[j], dx, dy, dz, dist2, h, o)) {
+                 if (!law.eval(i, j, pi, pj, ki, kin[j], dx, dy, dz, dist2, h, o)) {
                    nl.release(e);
                    return;
                  }
@@ -534,9 +534,9 @@ std::size_t World::pair_rows_batched(long lo, long hi, long own_lo, long own_hi,
   int nb = 0;
   std::size_t touching = 0;
   const std::uint32_t* const ioff = nlist_.inner_offsets();
-  // The partners' kinematics and history are gathered when the batch is full, not when a pair
-  // is found touching: the screen prefetches them, so that their cache misses overlap with the
-  // rest of the screening instead of stalling it one pair at a time.
+  // The partners' kinematics, radii and history are gathered when the batch is full, not when a
+  // pair is found touching, so that the screen stays a short loop of loads and compares (a
+  // prefetch of them from the screen was measured slower: bench/README, session 6).
   auto flush = [&] {
     for (int l = 0; l < nb; ++l) {
       const Kin& ki = kin[bi[l]];
@@ -572,7 +572,8 @@ std::size_t World::pair_rows_batched(long lo, long hi, long own_lo, long own_hi,
     const std::size_t i = std::size_t(li);
     const PosRad pi = pos_rad(X, R, i);
     screen_row(nl, inner + ioff[i], ioff[i + 1] - ioff[i], pi, X, R, 0.0,
-               [&](NeighborList::InnerPair& e, std::uint32_t j, double dx, double dy, double dz, double dist2) {
+               [&](NeighborList::InnerPair& e, std::uint32_t j, const PosRad&, double dx, double dy, double dz,
+                   double dist2) {
                  b.dx[nb] = dx;
                  b.dy[nb] = dy;
                  b.dz[nb] = dz;
@@ -712,7 +713,7 @@ inline void World::drift_rows(long lo, long hi, bool preset, int& moved, int& mo
   const bool screen_inner = nlist_.inner_valid() && long(xin.size()) == n;
   const double lim2_inner = nlist_.inner_rebuild_distance2();
   const Vec3 g = settings_.gravity;
-  const KinView kv = kin ? *kin : KinView{kin_.data(), nullptr, 0, 0, 0};
+  const KinView kv = kin ? *kin : plain_kin();
   for (long i = lo; i < hi; ++i) {
     const double m = p_.mass[i], hm = h / m, hi_ = h / p_.inertia[i];
     const double* f = p_.f[i].data();
@@ -857,7 +858,7 @@ void World::compute_forces(bool kick, bool fused) {
       // The fused sweep drifts at most kBlock + W rows ahead of the rows it finishes, so a ring
       // of that many Kin never overwrites one still to be read.
       ThreadBuffer& tb = tbuf_[tid];
-      tb.kin = KinView{kin_.data(), nullptr, 0, 0, 0};
+      tb.kin = plain_kin();
       std::size_t cap = 1;
       while (cap < std::size_t(W + kBlock + 1)) cap <<= 1;
       if (fused && cap < std::size_t(hi - zl)) {

@@ -181,6 +181,7 @@ class World {
     Kin& at(std::size_t j) const { return j - lo < span ? ring[j & mask] : const_cast<Kin&>(full[j]); }
     const Kin& operator[](std::size_t j) const { return at(j); }
   };
+  KinView plain_kin() const { return KinView{kin_.data(), nullptr, 0, 0, 0}; }  // every row in kin_
   template <class T>
   T& touched(T& member) {
     predicted_ = false;
