@@ -28,3 +28,18 @@ ensure_bench_binary() {
 
 # value of `particle_steps_per_s` in a log (last one)
 pps_of() { awk '/^particle_steps_per_s/ {v=$2} END {print v}' "$1"; }
+
+# BENCH_CPU=C pins every one-thread (one-process) run to CPU C with taskset, LIGGGHTS' too; runs
+# on more threads stay unpinned. On this VM the two vCPUs differ in speed by up to 30 %, and
+# which one an unpinned one-thread run lands on was most of the "bimodal" spread of earlier
+# sessions (bench/README.md, session 7). Empty (the default): unpinned.
+on_cpu() {  # THREADS CMD...: runs CMD, pinned when BENCH_CPU is set and THREADS is 1
+  local t=$1
+  shift
+  if [ -n "$BENCH_CPU" ] && [ "$t" = 1 ]; then taskset -c "$BENCH_CPU" "$@"; else "$@"; fi
+}
+if [ -n "$BENCH_CPU" ]; then
+  command -v taskset >/dev/null || { echo "BENCH_CPU needs taskset (util-linux)" >&2; exit 2; }
+  [[ "$BENCH_CPU" =~ ^[0-9]+$ ]] && ((BENCH_CPU < $(nproc))) ||
+    { echo "BENCH_CPU='$BENCH_CPU': not a CPU number below $(nproc)" >&2; exit 2; }
+fi

@@ -20,15 +20,15 @@ export REGOLITH_BENCH=$BENCH_BIN
 command -v mpirun >/dev/null && command -v liggghts >/dev/null ||
   { echo "needs liggghts and mpirun (apt-get install -y liggghts)" >&2; exit 2; }
 res=$BENCH_WORK/compare_$(date +%Y%m%d_%H%M%S).txt
-echo "# compare.sh $R \"$NS\" \"$PS\" $ORDER on $(hostname) $(date -Is), $(nproc) cores; regolith $BENCH_BIN" | tee "$res"
+echo "# compare.sh $R \"$NS\" \"$PS\" $ORDER on $(hostname) $(date -Is), $(nproc) cores; regolith $BENCH_BIN; one-process runs on CPU ${BENCH_CPU:-any}" | tee "$res"
 for N in $NS; do  # caches first (both engines), untimed
   "$BENCH_BIN" --n "$N" --prepare --work "$BENCH_WORK" >"$BENCH_WORK/prep_regolith_N$N.log" 2>&1
   [ -f "$BENCH_WORK/col_N$N.restart" ] || "$LIGGGHTS_RUN" "$N" 1 >/dev/null
 done
 one() {  # engine N P -> prints pps
   local log=$BENCH_WORK/cmp_$1_N$2_P$3.log
-  if [ "$1" = regolith ]; then "$BENCH_BIN" --n "$2" --threads "$3" --work "$BENCH_WORK" >"$log" 2>&1
-  else "$LIGGGHTS_RUN" "$2" "$3" >"$log" 2>&1; fi
+  if [ "$1" = regolith ]; then on_cpu "$3" "$BENCH_BIN" --n "$2" --threads "$3" --work "$BENCH_WORK" >"$log" 2>&1
+  else on_cpu "$3" "$LIGGGHTS_RUN" "$2" "$3" >"$log" 2>&1; fi
   pps_of "$log"
 }
 pair() {  # N P k: one pair of runs, the engines alternating which goes first
