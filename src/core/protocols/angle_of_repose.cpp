@@ -6,8 +6,6 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
-#include <cctype>
-#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -24,7 +22,9 @@
 #include "geometry/cylinder_wall.hpp"
 #include "geometry/wall.hpp"
 #include "io/atomic_file.hpp"
+#include "io/yaml_section.hpp"
 #include "io/vtk.hpp"
+#include "protocols/config_checks.hpp"
 #include "protocols/process_batch.hpp"
 #include "protocols/tool_batch.hpp"
 #include "world/clumps.hpp"
@@ -40,135 +40,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-[[noreturn]] void bad(const std::string& field, const std::string& what) {
-  throw std::invalid_argument(field + ": " + what);
-}
-void require(bool ok, const std::string& field, const std::string& what) {
-  if (!ok) bad(field, what);
-}
-bool finite(double x) { return std::isfinite(x); }
-void positive(double v, const std::string& field, const char* unit) {
-  require(finite(v) && v > 0, field, std::string("must be a positive finite number (") + unit + ")");
-}
-void non_negative(double v, const std::string& field, const char* unit) {
-  require(finite(v) && v >= 0, field, std::string("must be a finite number >= 0 (") + unit + ")");
-}
-
-std::string fmt(double v, int digits = 17) {
-  std::ostringstream s;
-  s.precision(digits);
-  s << v;
-  return s.str();
-}
-
-// ------------------------------------------------------------------------------ YAML reading
-// A map section whose keys are read one by one; finish() rejects the keys nobody read.
-class Section {
- public:
-  Section(const YAML::Node& n, std::string path, std::string file)
-      : node_(n), path_(std::move(path)), file_(std::move(file)) {
-    if (node_ && !node_.IsNull() && !node_.IsMap()) fail(path_.empty() ? "(top level)" : path_, "must be a map");
-  }
-  [[noreturn]] void fail(const std::string& field, const std::string& what) const {
-    throw std::invalid_argument((file_.empty() ? "" : file_ + ": ") + field + ": " + what);
-  }
-  std::string field(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
-  YAML::Node get(const std::string& key) {
-    valid_.push_back(key);
-    if (!node_ || !node_.IsMap()) return YAML::Node();
-    return node_[key];
-  }
-  void num(const std::string& key, double& v) {
-    const YAML::Node n = get(key);
-    if (!n || n.IsNull()) return;
-    if (!n.IsScalar()) fail(field(key), "expected a number");
-    const std::string s = n.Scalar();
-    char* end = nullptr;
-    errno = 0;
-    const double x = std::strtod(s.c_str(), &end);
-    const bool parsed = !s.empty() && end && *end == '\0';
-    std::string low = s;
-    for (auto& c : low) c = char(std::tolower(static_cast<unsigned char>(c)));
-    if (!parsed) {
-      if (low == ".nan" || low == ".inf" || low == "-.inf" || low == "+.inf")
-        fail(field(key), "must be a finite number (got " + s + ")");
-      fail(field(key), "expected a number, got '" + s + "'");
-    }
-    if (!finite(x)) fail(field(key), "must be a finite number (got " + s + ")");
-    v = x;
-  }
-  template <class Int>
-  void integer(const std::string& key, Int& v) {
-    const YAML::Node n = get(key);
-    if (!n || n.IsNull()) return;
-    if (!n.IsScalar()) fail(field(key), "expected an integer");
-    const std::string s = n.Scalar();
-    char* end = nullptr;
-    errno = 0;
-    const long long x = std::strtoll(s.c_str(), &end, 10);
-    if (s.empty() || !end || *end != '\0' || errno == ERANGE) {
-      // Accept integral values written as floats (3e3).
-      double d = 0;
-      char* e2 = nullptr;
-      d = std::strtod(s.c_str(), &e2);
-      if (s.empty() || !e2 || *e2 != '\0' || !finite(d) || d != std::floor(d) || std::fabs(d) > 9e15)
-        fail(field(key), "expected an integer, got '" + s + "'");
-      assign_int(key, v, (long long)d);
-      return;
-    }
-    assign_int(key, v, x);
-  }
-  void str(const std::string& key, std::string& v) {
-    const YAML::Node n = get(key);
-    if (!n || n.IsNull()) return;
-    if (!n.IsScalar()) fail(field(key), "expected a string");
-    v = n.Scalar();
-  }
-  Section sub(const std::string& key) { return Section(get(key), field(key), file_); }
-  void finish() const {
-    if (!node_ || !node_.IsMap()) return;
-    for (const auto& kv : node_) {
-      const std::string k = kv.first.Scalar();
-      if (std::find(valid_.begin(), valid_.end(), k) == valid_.end()) {
-        std::string list;
-        for (const auto& v : valid_) list += (list.empty() ? "" : ", ") + v;
-        fail(field(k), "unknown key (valid here: " + list + ")");
-      }
-    }
-  }
-
- private:
-  template <class Int>
-  void assign_int(const std::string& key, Int& v, long long x) {
-    if (x < (long long)std::numeric_limits<Int>::min() ||
-        (x > 0 && (unsigned long long)x > (unsigned long long)std::numeric_limits<Int>::max()))
-      fail(field(key), "integer out of range");
-    v = Int(x);
-  }
-  YAML::Node node_;
-  std::string path_, file_;
-  std::vector<std::string> valid_;
-};
-
-void read_material(Section s, Material& m) {
-  s.str("name", m.name);
-  s.num("density", m.density);
-  s.num("youngs_modulus", m.youngs_modulus);
-  s.num("poisson_ratio", m.poisson_ratio);
-  s.finish();
-}
-
-void read_interaction(Section s, Interaction& x) {
-  s.num("restitution", x.restitution);
-  s.num("friction", x.friction);
-  s.num("rolling_friction", x.rolling_friction);
-  s.num("tangential_stiffness_ratio", x.tangential_stiffness_ratio);
-  s.num("hysteretic_lambda", x.hysteretic_lambda);
-  s.num("surface_energy", x.surface_energy);
-  s.num("adhesive_distance", x.adhesive_distance);
-  s.num("adhesive_force_fraction", x.adhesive_force_fraction);
-  s.finish();
-}
+using namespace config_checks;
 
 // ------------------------------------------------------------------------- named parameters
 struct ParamRef {
@@ -302,10 +174,10 @@ AorConfig::AorConfig() {
 
 AorConfig AorConfig::from_yaml(const YAML::Node& n, const std::string& file) {
   AorConfig c;
-  Section top(n, "", file);
+  YamlSection top(n, "", file);
   top.str("method", c.method);
   {
-    Section g = top.sub("geometry");
+    YamlSection g = top.sub("geometry");
     g.num("funnel_outlet_diameter", c.funnel_outlet_diameter);
     g.num("funnel_top_diameter", c.funnel_top_diameter);
     g.num("funnel_cone_height", c.funnel_cone_height);
@@ -319,10 +191,10 @@ AorConfig AorConfig::from_yaml(const YAML::Node& n, const std::string& file) {
     g.finish();
   }
   {
-    Section p = top.sub("particles");
+    YamlSection p = top.sub("particles");
     p.integer("count", c.particles);
     p.num("d50", c.d50);
-    const YAML::Node psd = p.get("size_distribution");
+    const YAML::Node psd = p.raw("size_distribution");
     if (psd && !psd.IsNull()) {
       if (!psd.IsMap()) p.fail(p.field("size_distribution"), "must be a map (a SizeDistribution)");
       c.size_distribution_yaml = YAML::Dump(psd);
@@ -340,7 +212,7 @@ AorConfig AorConfig::from_yaml(const YAML::Node& n, const std::string& file) {
   read_material(top.sub("material"), c.material);
   read_material(top.sub("wall_material"), c.wall_material);
   {
-    Section s = top.sub("contact");
+    YamlSection s = top.sub("contact");
     s.str("normal", c.contact.normal);
     s.str("damping", c.contact.damping);
     s.str("tangential", c.contact.tangential);
@@ -353,7 +225,7 @@ AorConfig AorConfig::from_yaml(const YAML::Node& n, const std::string& file) {
   read_interaction(top.sub("particle_wall"), c.particle_wall);
   top.num("gravity", c.gravity);
   {
-    Section r = top.sub("run");
+    YamlSection r = top.sub("run");
     r.integer("seed", c.seed);
     r.integer("threads", c.threads);
     r.num("time_step", c.time_step);
@@ -368,7 +240,7 @@ AorConfig AorConfig::from_yaml(const YAML::Node& n, const std::string& file) {
     r.finish();
   }
   {
-    Section m = top.sub("measure");
+    YamlSection m = top.sub("measure");
     AorMeasureOptions& o = c.measure;
     m.integer("num_sections", o.num_sections);
     m.num("section_half_thickness_d50", o.section_half_thickness_d50);
@@ -383,7 +255,7 @@ AorConfig AorConfig::from_yaml(const YAML::Node& n, const std::string& file) {
     m.finish();
   }
   {
-    Section o = top.sub("output");
+    YamlSection o = top.sub("output");
     o.str("dir", c.output_dir);
     o.num("vtk_interval", c.vtk_interval);
     o.finish();
@@ -435,16 +307,10 @@ std::string AorConfig::to_yaml() const {
   e << YAML::Key << "fill_method" << YAML::Value << fill_method;
   e << YAML::Key << "fill_max_volume_fraction" << YAML::Value << fill_max_volume_fraction;
   e << YAML::EndMap;
-  auto mat = [&](const char* key, const Material& m) {
-    e << YAML::Key << key << YAML::Value << YAML::BeginMap;
-    e << YAML::Key << "name" << YAML::Value << m.name;
-    e << YAML::Key << "density" << YAML::Value << m.density;
-    e << YAML::Key << "youngs_modulus" << YAML::Value << m.youngs_modulus;
-    e << YAML::Key << "poisson_ratio" << YAML::Value << m.poisson_ratio;
-    e << YAML::EndMap;
-  };
-  mat("material", material);
-  mat("wall_material", wall_material);
+  e << YAML::Key << "material" << YAML::Value;
+  emit_material(e, material);
+  e << YAML::Key << "wall_material" << YAML::Value;
+  emit_material(e, wall_material);
   e << YAML::Key << "contact" << YAML::Value << YAML::BeginMap;
   e << YAML::Key << "normal" << YAML::Value << contact.normal;
   e << YAML::Key << "damping" << YAML::Value << contact.damping;
@@ -453,20 +319,10 @@ std::string AorConfig::to_yaml() const {
   e << YAML::Key << "adhesion" << YAML::Value << contact.adhesion;
   e << YAML::Key << "bond" << YAML::Value << contact.bond;
   e << YAML::EndMap;
-  auto inter = [&](const char* key, const Interaction& x) {
-    e << YAML::Key << key << YAML::Value << YAML::BeginMap;
-    e << YAML::Key << "restitution" << YAML::Value << x.restitution;
-    e << YAML::Key << "friction" << YAML::Value << x.friction;
-    e << YAML::Key << "rolling_friction" << YAML::Value << x.rolling_friction;
-    e << YAML::Key << "tangential_stiffness_ratio" << YAML::Value << x.tangential_stiffness_ratio;
-    e << YAML::Key << "hysteretic_lambda" << YAML::Value << x.hysteretic_lambda;
-    e << YAML::Key << "surface_energy" << YAML::Value << x.surface_energy;
-    e << YAML::Key << "adhesive_distance" << YAML::Value << x.adhesive_distance;
-    e << YAML::Key << "adhesive_force_fraction" << YAML::Value << x.adhesive_force_fraction;
-    e << YAML::EndMap;
-  };
-  inter("particle_particle", particle_particle);
-  inter("particle_wall", particle_wall);
+  e << YAML::Key << "particle_particle" << YAML::Value;
+  emit_interaction(e, particle_particle);
+  e << YAML::Key << "particle_wall" << YAML::Value;
+  emit_interaction(e, particle_wall);
   e << YAML::Key << "gravity" << YAML::Value << gravity;
   e << YAML::Key << "run" << YAML::Value << YAML::BeginMap;
   e << YAML::Key << "seed" << YAML::Value << (unsigned long long)seed;
@@ -517,10 +373,10 @@ void AorConfig::set_parameter(const std::string& name, double value) {
     for (const auto& n : parameter_names()) list += (list.empty() ? "" : ", ") + n;
     throw std::invalid_argument("unknown parameter '" + name + "' (valid names: " + list + ")");
   }
-  if (!finite(value)) bad(name, "must be a finite number (got " + fmt(value, 10) + ")");
+  if (!finite(value)) bad(name, "must be a finite number (got " + number_text(value, 10) + ")");
   if (r.count) {
     if (!(value >= 1 && value == std::floor(value) && value < 1e9))
-      bad(name, "must be a whole number >= 1 (got " + fmt(value, 10) + ")");
+      bad(name, "must be a whole number >= 1 (got " + number_text(value, 10) + ")");
     *r.count = std::size_t(value);
     return;
   }
@@ -534,7 +390,7 @@ void AorConfig::set_parameter(const std::string& name, double value) {
     else if (r.check == "d50") positive(d50, "d50", "m");
   } catch (const std::invalid_argument& e) {
     *r.value = old;
-    throw std::invalid_argument(name + " = " + fmt(value, 10) + " rejected: " + e.what());
+    throw std::invalid_argument(name + " = " + number_text(value, 10) + " rejected: " + e.what());
   }
 }
 
@@ -580,7 +436,7 @@ void AorConfig::validate() const {
     require(plate_diameter > cylinder_diameter, "geometry.plate_diameter", "must exceed cylinder_diameter");
   } else {
     require(funnel_outlet_diameter > 2 * dmax, "geometry.funnel_outlet_diameter",
-            "must exceed two of the largest particle diameters (" + fmt(dmax, 6) + " m)");
+            "must exceed two of the largest particle diameters (" + number_text(dmax, 6) + " m)");
     require(plate_diameter > funnel_outlet_diameter, "geometry.plate_diameter",
             "must exceed funnel_outlet_diameter");
     if (method == "funnel")
@@ -935,7 +791,7 @@ class Runner {
       if (needed > cap) h = needed / (kPi * rc * rc);
       ins = fill_extending([&](double hh) { return Region::cylinder(Vec3::Zero(), rc, hh); }, h, psd, io);
       if (h > c_.cylinder_height * (1 + 1e-12))
-        res_.warnings.push_back("cylinder extended from " + fmt(c_.cylinder_height, 4) + " m to " + fmt(h, 4) +
+        res_.warnings.push_back("cylinder extended from " + number_text(c_.cylinder_height, 4) + " m to " + number_text(h, 4) +
                                 " m to hold " + std::to_string(c_.particles) + " particles");
       auto& cyl = w.emplace_wall<CylinderWall>(Vec3::Zero(), Vec3(0, 0, 1), rc, true, 0.0, h);
       cyl.name = "cylinder";
@@ -951,10 +807,10 @@ class Runner {
       if (needed > cap) hz += (needed - cap) / (kPi * rt * rt);
       ins = fill_extending([&](double hh) { return Region::funnel(Vec3(0, 0, H), ro, rt, hc, hh); }, hz, psd, io);
       if (hz > c_.funnel_cylinder_height * (1 + 1e-12))
-        res_.warnings.push_back("funnel cylinder extended from " + fmt(c_.funnel_cylinder_height, 4) + " m to " +
-                                fmt(hz, 4) + " m to hold " + std::to_string(c_.particles) + " particles");
+        res_.warnings.push_back("funnel cylinder extended from " + number_text(c_.funnel_cylinder_height, 4) + " m to " +
+                                number_text(hz, 4) + " m to hold " + std::to_string(c_.particles) + " particles");
       if (c_.funnel_outlet_diameter < 5 * dmax_)
-        res_.warnings.push_back("funnel outlet is only " + fmt(c_.funnel_outlet_diameter / dmax_, 3) +
+        res_.warnings.push_back("funnel outlet is only " + number_text(c_.funnel_outlet_diameter / dmax_, 3) +
                                 " particle diameters wide: the flow may arch and stop");
       auto& cone = w.emplace_wall<ConeWall>(Vec3(0, 0, H), Vec3(0, 0, 1), 0.0, ro, hc, rt, true);
       cone.name = "funnel_cone";

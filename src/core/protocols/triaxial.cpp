@@ -7,7 +7,6 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
-#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -22,6 +21,8 @@
 #include "contact/kernel.hpp"
 #include "geometry/cylinder_wall.hpp"
 #include "geometry/wall.hpp"
+#include "io/yaml_section.hpp"
+#include "protocols/config_checks.hpp"
 #include "protocols/process_batch.hpp"
 #include "protocols/tool_batch.hpp"
 #include "world/insertion.hpp"
@@ -36,133 +37,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-[[noreturn]] void bad(const std::string& field, const std::string& what) {
-  throw std::invalid_argument(field + ": " + what);
-}
-void require(bool ok, const std::string& field, const std::string& what) {
-  if (!ok) bad(field, what);
-}
-bool finite(double x) { return std::isfinite(x); }
-void positive(double v, const std::string& field, const char* unit) {
-  require(finite(v) && v > 0, field, std::string("must be a positive finite number (") + unit + ")");
-}
-void non_negative(double v, const std::string& field, const char* unit) {
-  require(finite(v) && v >= 0, field, std::string("must be a finite number >= 0 (") + unit + ")");
-}
-
-std::string fmt(double v) {
-  if (std::isinf(v)) return v > 0 ? ".inf" : "-.inf";
-  if (std::isnan(v)) return ".nan";
-  std::ostringstream s;
-  s.precision(17);
-  s << v;
-  return s.str();
-}
-
-// A YAML map read key by key; finish() rejects keys nobody asked for.
-class Section {
- public:
-  Section(const YAML::Node& n, std::string path, std::string file)
-      : node_(n), path_(std::move(path)), file_(std::move(file)) {
-    if (node_ && !node_.IsNull() && !node_.IsMap()) fail(path_.empty() ? "(top level)" : path_, "must be a map");
-  }
-  [[noreturn]] void fail(const std::string& field, const std::string& what) const {
-    throw std::invalid_argument((file_.empty() ? "" : file_ + ": ") + field + ": " + what);
-  }
-  std::string field(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
-  YAML::Node get(const std::string& key) {
-    valid_.push_back(key);
-    if (!node_ || !node_.IsMap()) return YAML::Node();
-    return node_[key];
-  }
-  void num(const std::string& key, double& v, bool allow_inf = false) {
-    const YAML::Node n = get(key);
-    if (!n || n.IsNull()) return;
-    if (!n.IsScalar()) fail(field(key), "expected a number");
-    std::string s = n.Scalar(), low = s;
-    for (auto& c : low) c = char(std::tolower(static_cast<unsigned char>(c)));
-    if (low == ".inf" || low == "+.inf" || low == "inf") {
-      if (!allow_inf) fail(field(key), "must be a finite number (got " + s + ")");
-      v = std::numeric_limits<double>::infinity();
-      return;
-    }
-    char* end = nullptr;
-    const double x = std::strtod(s.c_str(), &end);
-    if (s.empty() || !end || *end != '\0') fail(field(key), "expected a number, got '" + s + "'");
-    if (!finite(x)) fail(field(key), "must be a finite number (got " + s + ")");
-    v = x;
-  }
-  template <class Int>
-  void integer(const std::string& key, Int& v) {
-    double d = double(v);
-    num(key, d);
-    if (d != std::floor(d) || d < 0 || d > 9e15) fail(field(key), "expected a non-negative integer");
-    v = Int(d);
-  }
-  void str(const std::string& key, std::string& v) {
-    const YAML::Node n = get(key);
-    if (!n || n.IsNull()) return;
-    if (!n.IsScalar()) fail(field(key), "expected a string");
-    v = n.Scalar();
-  }
-  Section sub(const std::string& key) { return Section(get(key), field(key), file_); }
-  YAML::Node raw(const std::string& key) { return get(key); }
-  void finish() const {
-    if (!node_ || !node_.IsMap()) return;
-    for (const auto& kv : node_) {
-      const std::string k = kv.first.Scalar();
-      if (std::find(valid_.begin(), valid_.end(), k) == valid_.end()) {
-        std::string list;
-        for (const auto& v : valid_) list += (list.empty() ? "" : ", ") + v;
-        fail(field(k), "unknown key (valid here: " + list + ")");
-      }
-    }
-  }
-
- private:
-  YAML::Node node_;
-  std::string path_, file_;
-  std::vector<std::string> valid_;
-};
-
-void read_material(Section s, Material& m) {
-  s.str("name", m.name);
-  s.num("density", m.density);
-  s.num("youngs_modulus", m.youngs_modulus);
-  s.num("poisson_ratio", m.poisson_ratio);
-  s.finish();
-}
-
-void read_interaction(Section s, Interaction& x) {
-  s.num("restitution", x.restitution);
-  s.num("friction", x.friction);
-  s.num("rolling_friction", x.rolling_friction);
-  s.num("tangential_stiffness_ratio", x.tangential_stiffness_ratio);
-  s.num("hysteretic_lambda", x.hysteretic_lambda);
-  s.num("surface_energy", x.surface_energy);
-  s.num("adhesive_distance", x.adhesive_distance);
-  s.num("adhesive_force_fraction", x.adhesive_force_fraction);
-  s.finish();
-}
-
-void emit_material(YAML::Emitter& e, const Material& m) {
-  e << YAML::Flow << YAML::BeginMap << YAML::Key << "name" << YAML::Value << m.name << YAML::Key << "density"
-    << YAML::Value << fmt(m.density) << YAML::Key << "youngs_modulus" << YAML::Value << fmt(m.youngs_modulus)
-    << YAML::Key << "poisson_ratio" << YAML::Value << fmt(m.poisson_ratio) << YAML::EndMap;
-}
-
-void emit_interaction(YAML::Emitter& e, const Interaction& x) {
-  e << YAML::Flow << YAML::BeginMap;
-  e << YAML::Key << "restitution" << YAML::Value << fmt(x.restitution);
-  e << YAML::Key << "friction" << YAML::Value << fmt(x.friction);
-  e << YAML::Key << "rolling_friction" << YAML::Value << fmt(x.rolling_friction);
-  e << YAML::Key << "tangential_stiffness_ratio" << YAML::Value << fmt(x.tangential_stiffness_ratio);
-  e << YAML::Key << "hysteretic_lambda" << YAML::Value << fmt(x.hysteretic_lambda);
-  e << YAML::Key << "surface_energy" << YAML::Value << fmt(x.surface_energy);
-  e << YAML::Key << "adhesive_distance" << YAML::Value << fmt(x.adhesive_distance);
-  e << YAML::Key << "adhesive_force_fraction" << YAML::Value << fmt(x.adhesive_force_fraction);
-  e << YAML::EndMap;
-}
+using namespace config_checks;
 
 SizeDistribution config_psd(const TriaxialConfig& c) {
   if (c.size_distribution_yaml.empty()) {
@@ -209,9 +84,9 @@ TriaxialConfig::TriaxialConfig() {
 
 TriaxialConfig TriaxialConfig::from_yaml(const YAML::Node& root, const std::string& file) {
   TriaxialConfig c;
-  Section top(root, "", file);
+  YamlSection top(root, "", file);
   {
-    Section s = top.sub("sample");
+    YamlSection s = top.sub("sample");
     s.num("height", c.height);
     s.num("diameter", c.diameter);
     s.num("d_min", c.d_min);
@@ -231,7 +106,7 @@ TriaxialConfig TriaxialConfig::from_yaml(const YAML::Node& root, const std::stri
   read_interaction(top.sub("platen"), c.platen);
   read_interaction(top.sub("membrane"), c.membrane);
   {
-    Section s = top.sub("contact");
+    YamlSection s = top.sub("contact");
     s.str("normal", c.contact.normal);
     s.str("damping", c.contact.damping);
     s.str("tangential", c.contact.tangential);
@@ -249,7 +124,7 @@ TriaxialConfig TriaxialConfig::from_yaml(const YAML::Node& root, const std::stri
     }
   }
   {
-    Section s = top.sub("confinement");
+    YamlSection s = top.sub("confinement");
     s.num("confining_stress", c.confining_stress);
     s.str("lateral", c.lateral);
     s.num("servo_gain", c.servo_gain);
@@ -261,7 +136,7 @@ TriaxialConfig TriaxialConfig::from_yaml(const YAML::Node& root, const std::stri
     s.finish();
   }
   {
-    Section s = top.sub("preparation");
+    YamlSection s = top.sub("preparation");
     s.num("prep_friction", c.prep_friction);
     s.num("initial_scale", c.initial_scale);
     s.num("expansion_time", c.expansion_time);
@@ -272,7 +147,7 @@ TriaxialConfig TriaxialConfig::from_yaml(const YAML::Node& root, const std::stri
     s.finish();
   }
   {
-    Section s = top.sub("shear");
+    YamlSection s = top.sub("shear");
     s.num("axial_strain_rate", c.axial_strain_rate);
     s.num("inertial_number", c.inertial_number);
     s.num("max_axial_strain", c.max_axial_strain);
@@ -281,7 +156,7 @@ TriaxialConfig TriaxialConfig::from_yaml(const YAML::Node& root, const std::stri
     s.finish();
   }
   {
-    Section s = top.sub("run");
+    YamlSection s = top.sub("run");
     s.integer("seed", c.seed);
     double t = c.threads;
     s.num("threads", t);
@@ -315,10 +190,10 @@ std::string TriaxialConfig::to_yaml() const {
   YAML::Emitter e;
   e << YAML::BeginMap;
   e << YAML::Key << "sample" << YAML::Value << YAML::BeginMap;
-  e << YAML::Key << "height" << YAML::Value << fmt(height) << YAML::Key << "diameter" << YAML::Value << fmt(diameter);
-  e << YAML::Key << "d_min" << YAML::Value << fmt(d_min) << YAML::Key << "d_max" << YAML::Value << fmt(d_max);
+  e << YAML::Key << "height" << YAML::Value << number_text(height) << YAML::Key << "diameter" << YAML::Value << number_text(diameter);
+  e << YAML::Key << "d_min" << YAML::Value << number_text(d_min) << YAML::Key << "d_max" << YAML::Value << number_text(d_max);
   if (!size_distribution_yaml.empty()) e << YAML::Key << "size_distribution" << YAML::Value << YAML::Load(size_distribution_yaml);
-  e << YAML::Key << "porosity" << YAML::Value << fmt(porosity) << YAML::Key << "particles" << YAML::Value << particles;
+  e << YAML::Key << "porosity" << YAML::Value << number_text(porosity) << YAML::Key << "particles" << YAML::Value << particles;
   e << YAML::EndMap;
   e << YAML::Key << "material" << YAML::Value;
   emit_material(e, material);
@@ -335,36 +210,36 @@ std::string TriaxialConfig::to_yaml() const {
     << YAML::EndMap;
   e << YAML::Key << "bond" << YAML::Value << YAML::Load(bond.to_yaml());
   e << YAML::Key << "confinement" << YAML::Value << YAML::BeginMap;
-  e << YAML::Key << "confining_stress" << YAML::Value << fmt(confining_stress);
+  e << YAML::Key << "confining_stress" << YAML::Value << number_text(confining_stress);
   e << YAML::Key << "lateral" << YAML::Value << lateral;
-  e << YAML::Key << "servo_gain" << YAML::Value << fmt(servo_gain);
-  e << YAML::Key << "servo_max_strain_rate" << YAML::Value << fmt(servo_max_strain_rate);
-  e << YAML::Key << "servo_tolerance" << YAML::Value << fmt(servo_tolerance);
-  e << YAML::Key << "gravity" << YAML::Value << fmt(gravity);
-  e << YAML::Key << "membrane_cell" << YAML::Value << fmt(membrane_cell);
+  e << YAML::Key << "servo_gain" << YAML::Value << number_text(servo_gain);
+  e << YAML::Key << "servo_max_strain_rate" << YAML::Value << number_text(servo_max_strain_rate);
+  e << YAML::Key << "servo_tolerance" << YAML::Value << number_text(servo_tolerance);
+  e << YAML::Key << "gravity" << YAML::Value << number_text(gravity);
+  e << YAML::Key << "membrane_cell" << YAML::Value << number_text(membrane_cell);
   e << YAML::Key << "axial_measurement" << YAML::Value << axial_measurement;
   e << YAML::EndMap;
   e << YAML::Key << "preparation" << YAML::Value << YAML::BeginMap;
-  e << YAML::Key << "prep_friction" << YAML::Value << fmt(prep_friction);
-  e << YAML::Key << "initial_scale" << YAML::Value << fmt(initial_scale);
-  e << YAML::Key << "expansion_time" << YAML::Value << fmt(expansion_time);
-  e << YAML::Key << "compact_strain_rate" << YAML::Value << fmt(compact_strain_rate);
-  e << YAML::Key << "equilibrium_ke_ratio" << YAML::Value << fmt(equilibrium_ke_ratio);
-  e << YAML::Key << "min_phase_time" << YAML::Value << fmt(min_phase_time);
-  e << YAML::Key << "max_phase_time" << YAML::Value << fmt(max_phase_time);
+  e << YAML::Key << "prep_friction" << YAML::Value << number_text(prep_friction);
+  e << YAML::Key << "initial_scale" << YAML::Value << number_text(initial_scale);
+  e << YAML::Key << "expansion_time" << YAML::Value << number_text(expansion_time);
+  e << YAML::Key << "compact_strain_rate" << YAML::Value << number_text(compact_strain_rate);
+  e << YAML::Key << "equilibrium_ke_ratio" << YAML::Value << number_text(equilibrium_ke_ratio);
+  e << YAML::Key << "min_phase_time" << YAML::Value << number_text(min_phase_time);
+  e << YAML::Key << "max_phase_time" << YAML::Value << number_text(max_phase_time);
   e << YAML::EndMap;
   e << YAML::Key << "shear" << YAML::Value << YAML::BeginMap;
-  e << YAML::Key << "axial_strain_rate" << YAML::Value << fmt(axial_strain_rate);
-  e << YAML::Key << "inertial_number" << YAML::Value << fmt(inertial_number);
-  e << YAML::Key << "max_axial_strain" << YAML::Value << fmt(max_axial_strain);
-  e << YAML::Key << "output_strain_interval" << YAML::Value << fmt(output_strain_interval);
-  e << YAML::Key << "residual_strain_window" << YAML::Value << fmt(residual_strain_window);
+  e << YAML::Key << "axial_strain_rate" << YAML::Value << number_text(axial_strain_rate);
+  e << YAML::Key << "inertial_number" << YAML::Value << number_text(inertial_number);
+  e << YAML::Key << "max_axial_strain" << YAML::Value << number_text(max_axial_strain);
+  e << YAML::Key << "output_strain_interval" << YAML::Value << number_text(output_strain_interval);
+  e << YAML::Key << "residual_strain_window" << YAML::Value << number_text(residual_strain_window);
   e << YAML::EndMap;
   e << YAML::Key << "run" << YAML::Value << YAML::BeginMap;
   e << YAML::Key << "seed" << YAML::Value << seed << YAML::Key << "threads" << YAML::Value << threads;
-  e << YAML::Key << "time_step" << YAML::Value << fmt(time_step);
-  e << YAML::Key << "time_step_safety" << YAML::Value << fmt(time_step_safety);
-  e << YAML::Key << "progress_interval" << YAML::Value << fmt(progress_interval);
+  e << YAML::Key << "time_step" << YAML::Value << number_text(time_step);
+  e << YAML::Key << "time_step_safety" << YAML::Value << number_text(time_step_safety);
+  e << YAML::Key << "progress_interval" << YAML::Value << number_text(progress_interval);
   e << YAML::Key << "output_dir" << YAML::Value << output_dir;
   e << YAML::EndMap;
   e << YAML::EndMap;
@@ -1017,7 +892,7 @@ class Runner {
       scale_radii(f);
       step();
       if (w_.time() - t0 > c_.max_phase_time + c_.expansion_time) {
-        res_.warnings.push_back("expand: stopped after " + fmt(w_.time() - t0) + " s at radius scale " + fmt(scale_));
+        res_.warnings.push_back("expand: stopped after " + number_text(w_.time() - t0) + " s at radius scale " + number_text(scale_));
         break;
       }
     }
@@ -1054,8 +929,8 @@ class Runner {
       if (!ok) stable_since = -1;
       if (t >= c_.min_phase_time && stable_since >= 0 && t - stable_since >= 0.25 * c_.min_phase_time) break;
       if (t > c_.max_phase_time) {
-        res_.warnings.push_back("compact: not in equilibrium after " + fmt(c_.max_phase_time) +
-                                " s (mean stress error " + fmt(err) + ", kinetic energy ratio " + fmt(ke_ratio()) + ")");
+        res_.warnings.push_back("compact: not in equilibrium after " + number_text(c_.max_phase_time) +
+                                " s (mean stress error " + number_text(err) + ", kinetic energy ratio " + number_text(ke_ratio()) + ")");
         break;
       }
     }
@@ -1087,9 +962,9 @@ class Runner {
         if (!ok) stable_since = -1;
         if (t >= c_.min_phase_time && stable_since >= 0 && t - stable_since >= 0.25 * c_.min_phase_time) break;
         if (t > c_.max_phase_time) {
-          res_.warnings.push_back(std::string(what) + ": not in equilibrium after " + fmt(c_.max_phase_time) +
-                                  " s (top " + fmt(s.top) + ", bottom " + fmt(s.bot) + ", lateral " + fmt(s.lateral) +
-                                  " Pa, kinetic energy ratio " + fmt(ke_ratio()) + ")");
+          res_.warnings.push_back(std::string(what) + ": not in equilibrium after " + number_text(c_.max_phase_time) +
+                                  " s (top " + number_text(s.top) + ", bottom " + number_text(s.bot) + ", lateral " + number_text(s.lateral) +
+                                  " Pa, kinetic energy ratio " + number_text(ke_ratio()) + ")");
           break;
         }
       }
@@ -1108,8 +983,8 @@ class Runner {
     res_.porosity_consolidated = porosity(s);
     res_.porosity_core = core_porosity(s);
     if (std::fabs(res_.porosity_consolidated - c_.porosity) > 0.01)
-      res_.warnings.push_back("porosity after consolidation " + fmt(res_.porosity_consolidated) + " differs from the target " +
-                              fmt(c_.porosity) + " by more than 0.01 (a target denser than frictionless random close "
+      res_.warnings.push_back("porosity after consolidation " + number_text(res_.porosity_consolidated) + " differs from the target " +
+                              number_text(c_.porosity) + " by more than 0.01 (a target denser than frictionless random close "
                               "packing is not reachable; a looser one needs a higher preparation.prep_friction)");
     fraction_ = 0.3;
   }
@@ -1205,7 +1080,7 @@ class Runner {
     // a blown-up run must stop with its reason, never hand back NaN peaks
     for (const auto& pt : cv)
       if (!std::isfinite(pt.deviatoric_stress) || !std::isfinite(pt.volumetric_strain) || !std::isfinite(pt.servo_error))
-        bad("shear", "non-finite stress or strain at axial strain " + fmt(pt.axial_strain) +
+        bad("shear", "non-finite stress or strain at axial strain " + number_text(pt.axial_strain) +
                          " (the run became numerically unstable)");
     std::size_t ip = 0;
     for (std::size_t k = 1; k < cv.size(); ++k)
@@ -1231,10 +1106,10 @@ class Runner {
     res_.servo_error_rms = std::sqrt(e2 / double(cv.size()));
     res_.servo_error_max = emax;
     if (emax > c_.servo_tolerance)
-      res_.warnings.push_back("servo: lateral stress off by up to " + fmt(100 * emax) + " % (tolerance " +
-                              fmt(100 * c_.servo_tolerance) + " %)");
+      res_.warnings.push_back("servo: lateral stress off by up to " + number_text(100 * emax) + " % (tolerance " +
+                              number_text(100 * c_.servo_tolerance) + " %)");
     if (res_.inertial_number > 1e-3)
-      res_.warnings.push_back("inertial number " + fmt(res_.inertial_number) +
+      res_.warnings.push_back("inertial number " + number_text(res_.inertial_number) +
                               " above 1e-3: the test may not be quasi-static");
     if (bonds_) res_.bonds_broken = bonds_->broken();
     res_.ok = true;
@@ -1363,38 +1238,38 @@ void write_triaxial_result_yaml(const TriaxialResult& r, const std::string& path
   e << YAML::BeginMap;
   e << YAML::Key << "ok" << YAML::Value << r.ok;
   e << YAML::Key << "error" << YAML::Value << r.error;
-  e << YAML::Key << "confining_stress" << YAML::Value << fmt(r.confining_stress);
-  e << YAML::Key << "peak_deviatoric_stress" << YAML::Value << fmt(r.peak_deviatoric_stress);
-  e << YAML::Key << "axial_strain_at_peak" << YAML::Value << fmt(r.axial_strain_at_peak);
-  e << YAML::Key << "residual_deviatoric_stress" << YAML::Value << fmt(r.residual_deviatoric_stress);
-  e << YAML::Key << "axial_strain_rate" << YAML::Value << fmt(r.axial_strain_rate);
-  e << YAML::Key << "inertial_number" << YAML::Value << fmt(r.inertial_number);
-  e << YAML::Key << "porosity_target" << YAML::Value << fmt(r.porosity_target);
-  e << YAML::Key << "porosity_consolidated" << YAML::Value << fmt(r.porosity_consolidated);
-  e << YAML::Key << "porosity_core" << YAML::Value << fmt(r.porosity_core);
-  e << YAML::Key << "height0" << YAML::Value << fmt(r.height0);
-  e << YAML::Key << "diameter0" << YAML::Value << fmt(r.diameter0);
-  e << YAML::Key << "servo_error_mean" << YAML::Value << fmt(r.servo_error_mean);
-  e << YAML::Key << "servo_error_max" << YAML::Value << fmt(r.servo_error_max);
-  e << YAML::Key << "servo_error_rms" << YAML::Value << fmt(r.servo_error_rms);
-  e << YAML::Key << "prep_friction" << YAML::Value << fmt(r.prep_friction);
+  e << YAML::Key << "confining_stress" << YAML::Value << number_text(r.confining_stress);
+  e << YAML::Key << "peak_deviatoric_stress" << YAML::Value << number_text(r.peak_deviatoric_stress);
+  e << YAML::Key << "axial_strain_at_peak" << YAML::Value << number_text(r.axial_strain_at_peak);
+  e << YAML::Key << "residual_deviatoric_stress" << YAML::Value << number_text(r.residual_deviatoric_stress);
+  e << YAML::Key << "axial_strain_rate" << YAML::Value << number_text(r.axial_strain_rate);
+  e << YAML::Key << "inertial_number" << YAML::Value << number_text(r.inertial_number);
+  e << YAML::Key << "porosity_target" << YAML::Value << number_text(r.porosity_target);
+  e << YAML::Key << "porosity_consolidated" << YAML::Value << number_text(r.porosity_consolidated);
+  e << YAML::Key << "porosity_core" << YAML::Value << number_text(r.porosity_core);
+  e << YAML::Key << "height0" << YAML::Value << number_text(r.height0);
+  e << YAML::Key << "diameter0" << YAML::Value << number_text(r.diameter0);
+  e << YAML::Key << "servo_error_mean" << YAML::Value << number_text(r.servo_error_mean);
+  e << YAML::Key << "servo_error_max" << YAML::Value << number_text(r.servo_error_max);
+  e << YAML::Key << "servo_error_rms" << YAML::Value << number_text(r.servo_error_rms);
+  e << YAML::Key << "prep_friction" << YAML::Value << number_text(r.prep_friction);
   e << YAML::Key << "particles" << YAML::Value << r.particles;
   e << YAML::Key << "bonds_created" << YAML::Value << r.bonds_created;
   e << YAML::Key << "bonds_broken" << YAML::Value << r.bonds_broken;
-  e << YAML::Key << "simulated_time" << YAML::Value << fmt(r.simulated_time);
-  e << YAML::Key << "wall_time" << YAML::Value << fmt(r.wall_time);
+  e << YAML::Key << "simulated_time" << YAML::Value << number_text(r.simulated_time);
+  e << YAML::Key << "wall_time" << YAML::Value << number_text(r.wall_time);
   e << YAML::Key << "steps" << YAML::Value << r.steps;
   e << YAML::Key << "warnings" << YAML::Value << YAML::BeginSeq;
   for (const auto& w : r.warnings) e << w;
   e << YAML::EndSeq;
   e << YAML::Key << "metrics" << YAML::Value << YAML::BeginMap;
-  for (const auto& [k, v] : r.metrics) e << YAML::Key << k << YAML::Value << fmt(v);
+  for (const auto& [k, v] : r.metrics) e << YAML::Key << k << YAML::Value << number_text(v);
   e << YAML::EndMap;
   e << YAML::Key << "curve_columns" << YAML::Value << YAML::Flow << curve_columns();
   e << YAML::Key << "curve" << YAML::Value << YAML::BeginSeq;
   for (const auto& p : r.curve) {
     e << YAML::Flow << YAML::BeginSeq;
-    for (double v : point_row(p)) e << fmt(v);
+    for (double v : point_row(p)) e << number_text(v);
     e << YAML::EndSeq;
   }
   e << YAML::EndSeq;
