@@ -18,6 +18,7 @@
 #include "contact/contact_model.hpp"
 #include "io/atomic_file.hpp"
 #include "io/recordings.hpp"
+#include "io/yaml_section.hpp"
 
 namespace regolith::calibration {
 namespace fs = std::filesystem;
@@ -121,19 +122,6 @@ std::string run_id(const char* prefix, std::size_t i) {
   char b[32];
   std::snprintf(b, sizeof b, "%s_%03zu", prefix, i);
   return b;
-}
-
-void emit_interaction(YAML::Emitter& e, const Interaction& x) {
-  e << YAML::BeginMap;
-  e << YAML::Key << "restitution" << YAML::Value << x.restitution;
-  e << YAML::Key << "friction" << YAML::Value << x.friction;
-  e << YAML::Key << "rolling_friction" << YAML::Value << x.rolling_friction;
-  e << YAML::Key << "tangential_stiffness_ratio" << YAML::Value << x.tangential_stiffness_ratio;
-  e << YAML::Key << "hysteretic_lambda" << YAML::Value << x.hysteretic_lambda;
-  e << YAML::Key << "surface_energy" << YAML::Value << x.surface_energy;
-  e << YAML::Key << "adhesive_distance" << YAML::Value << x.adhesive_distance;
-  e << YAML::Key << "adhesive_force_fraction" << YAML::Value << x.adhesive_force_fraction;
-  e << YAML::EndMap;
 }
 
 const char* coding_key(Coding c) {

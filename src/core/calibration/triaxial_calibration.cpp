@@ -23,6 +23,7 @@
 #include "calibration/response_model.hpp"
 #include "io/atomic_file.hpp"
 #include "io/recordings.hpp"
+#include "io/yaml_section.hpp"
 #include "protocols/mohr_coulomb.hpp"
 #include "world/size_distribution.hpp"
 
@@ -95,19 +96,6 @@ double psd_d50(const TriaxialConfig& c) {
   } catch (const std::exception&) {
     return 0.5 * (c.d_min + c.d_max);
   }
-}
-
-void emit_interaction(YAML::Emitter& e, const Interaction& x) {
-  e << YAML::BeginMap;
-  e << YAML::Key << "restitution" << YAML::Value << x.restitution;
-  e << YAML::Key << "friction" << YAML::Value << x.friction;
-  e << YAML::Key << "rolling_friction" << YAML::Value << x.rolling_friction;
-  e << YAML::Key << "tangential_stiffness_ratio" << YAML::Value << x.tangential_stiffness_ratio;
-  e << YAML::Key << "hysteretic_lambda" << YAML::Value << x.hysteretic_lambda;
-  e << YAML::Key << "surface_energy" << YAML::Value << x.surface_energy;
-  e << YAML::Key << "adhesive_distance" << YAML::Value << x.adhesive_distance;
-  e << YAML::Key << "adhesive_force_fraction" << YAML::Value << x.adhesive_force_fraction;
-  e << YAML::EndMap;
 }
 
 void emit_doubles(YAML::Emitter& e, const std::vector<double>& v) {
