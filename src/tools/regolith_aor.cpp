@@ -45,6 +45,7 @@
 #include <vector>
 
 #include "calibration/aor_calibration.hpp"
+#include "io/yaml_section.hpp"
 #include "protocols/angle_of_repose.hpp"
 
 using namespace regolith;
@@ -114,27 +115,6 @@ bool is_param(const std::string& n) {
   for (const auto& p : AorConfig::parameter_names())
     if (p == n) return true;
   return false;
-}
-
-// Sets node[a][b]... = value for a dotted path, creating maps on the way.
-void set_path(YAML::Node root, const std::string& path, const std::string& value) {
-  std::vector<std::string> parts;
-  std::stringstream ss(path);
-  std::string part;
-  while (std::getline(ss, part, '.')) {
-    if (part.empty()) throw std::invalid_argument("--set " + path + ": empty key in the path");
-    parts.push_back(part);
-  }
-  if (parts.empty()) throw std::invalid_argument("--set: empty name");
-  YAML::Node cur = root;
-  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
-    YAML::Node next = cur[parts[i]];
-    if (next && !next.IsNull() && !next.IsMap())
-      throw std::invalid_argument("--set " + path + ": '" + parts[i] + "' is not a map");
-    if (!next || next.IsNull()) cur[parts[i]] = YAML::Node(YAML::NodeType::Map);
-    cur.reset(cur[parts[i]]);
-  }
-  cur[parts.back()] = value;
 }
 
 std::string human(const AorProgress& p) {
@@ -414,7 +394,7 @@ int main(int argc, char** argv) {
     }
     if (!root || root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
     for (const auto& kv : a.sets)
-      if (!is_param(kv.first)) set_path(root, kv.first, kv.second);
+      if (!is_param(kv.first)) set_dotted_path(root, kv.first, kv.second);
     cfg = AorConfig::from_yaml(root, file.empty() ? "(defaults)" : file);
     for (const auto& kv : a.sets) {
       if (!is_param(kv.first)) continue;

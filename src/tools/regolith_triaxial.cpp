@@ -44,6 +44,7 @@
 
 #include "calibration/triaxial_calibration.hpp"
 #include "io/recordings.hpp"
+#include "io/yaml_section.hpp"
 #include "protocols/mohr_coulomb.hpp"
 #include "protocols/process_batch.hpp"
 #include "protocols/triaxial.hpp"
@@ -78,25 +79,6 @@ std::vector<double> parse_list(const std::string& s, const std::string& what) {
   }
   if (v.empty()) throw std::invalid_argument(what + ": empty list");
   return v;
-}
-
-void set_path(YAML::Node root, const std::string& path, const std::string& value) {
-  std::vector<std::string> parts;
-  std::stringstream ss(path);
-  std::string part;
-  while (std::getline(ss, part, '.')) {
-    if (part.empty()) throw std::invalid_argument("--set " + path + ": empty key in the path");
-    parts.push_back(part);
-  }
-  YAML::Node cur = root;
-  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
-    YAML::Node next = cur[parts[i]];
-    if (next && !next.IsNull() && !next.IsMap())
-      throw std::invalid_argument("--set " + path + ": '" + parts[i] + "' is not a map");
-    if (!next || next.IsNull()) cur[parts[i]] = YAML::Node(YAML::NodeType::Map);
-    cur.reset(cur[parts[i]]);
-  }
-  cur[parts.back()] = value;
 }
 
 bool is_param(const std::string& n) {
@@ -239,7 +221,7 @@ int main(int argc, char** argv) {
         if (v.empty() || !end || *end) throw std::invalid_argument("--set " + k + ": '" + v + "' is not a number");
         named.emplace_back(k, x);
       } else {
-        set_path(root, k, v);
+        set_dotted_path(root, k, v);
       }
     }
     base = TriaxialConfig::from_yaml(root, config_path);

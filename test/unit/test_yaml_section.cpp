@@ -114,3 +114,24 @@ TEST(YamlSection, NumberTextSpellsInfinitiesAsYamlDoes) {
   EXPECT_EQ(number_text(0.1, 3), "0.1");
   EXPECT_EQ(std::stod(number_text(0.1 + 0.2)), 0.1 + 0.2);
 }
+
+TEST(YamlSection, DottedPathsSetNestedKeysAndRefuseEmptyOnes) {
+  YAML::Node root = YAML::Load("geometry: {plate_diameter: 0.1}\nmethod: funnel");
+  set_dotted_path(root, "geometry.lift_speed", "0.02");
+  set_dotted_path(root, "particles.count", "500");  // maps made on the way
+  EXPECT_EQ(root["geometry"]["lift_speed"].as<std::string>(), "0.02");
+  EXPECT_EQ(root["geometry"]["plate_diameter"].as<double>(), 0.1);
+  EXPECT_EQ(root["particles"]["count"].as<int>(), 500);
+  auto error_of_path = [&](const std::string& path) {
+    try {
+      set_dotted_path(root, path, "1");
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(error_of_path("geometry..x"), "--set geometry..x: empty key in the path");
+  EXPECT_EQ(error_of_path("geometry."), "--set geometry.: empty key in the path");
+  EXPECT_EQ(error_of_path(""), "--set : empty key in the path");
+  EXPECT_EQ(error_of_path("method.x"), "--set method.x: 'method' is not a map");
+}

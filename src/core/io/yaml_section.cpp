@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
@@ -84,10 +85,36 @@ void YamlSection::finish() const {
 std::string number_text(double v, int digits) {
   if (std::isinf(v)) return v > 0 ? ".inf" : "-.inf";
   if (std::isnan(v)) return ".nan";
+  if (digits <= 0) {
+    char b[40];
+    const auto r = std::to_chars(b, b + sizeof b, v);
+    return std::string(b, r.ptr);
+  }
   std::ostringstream s;
   s.precision(digits);
   s << v;
   return s.str();
+}
+
+void set_dotted_path(YAML::Node root, const std::string& path, const std::string& value, const std::string& what) {
+  std::vector<std::string> parts;
+  std::size_t a = 0;
+  while (true) {  // every piece between dots, including empty ones (a leading, doubled or trailing dot)
+    const std::size_t b = path.find('.', a);
+    parts.push_back(path.substr(a, b == std::string::npos ? std::string::npos : b - a));
+    if (parts.back().empty()) throw std::invalid_argument(what + " " + path + ": empty key in the path");
+    if (b == std::string::npos) break;
+    a = b + 1;
+  }
+  YAML::Node cur = root;
+  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+    YAML::Node next = cur[parts[i]];
+    if (next && !next.IsNull() && !next.IsMap())
+      throw std::invalid_argument(what + " " + path + ": '" + parts[i] + "' is not a map");
+    if (!next || next.IsNull()) cur[parts[i]] = YAML::Node(YAML::NodeType::Map);
+    cur.reset(cur[parts[i]]);
+  }
+  cur[parts.back()] = value;
 }
 
 void read_material(YamlSection s, Material& m) {

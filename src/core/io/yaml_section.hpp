@@ -46,9 +46,15 @@ class YamlSection {
   std::vector<std::string> valid_;
 };
 
-// A number as text: 17 significant digits by default (reads back as the same double; fewer for
-// messages), infinities and NaN as YAML spells them (.inf, -.inf, .nan).
-std::string number_text(double v, int digits = 17);
+// A number as text: by default the shortest text that reads back as the same double (0.03, not
+// 0.029999999999999999); digits > 0: that many significant digits (messages). Infinities and
+// NaN as YAML spells them (.inf, -.inf, .nan).
+std::string number_text(double v, int digits = 0);
+
+// root[a][b]...[z] = value for the dotted path "a.b...z" (a command line's --set), creating the
+// maps on the way; an empty key or a step through a non-map is an error naming `what path`.
+void set_dotted_path(YAML::Node root, const std::string& path, const std::string& value,
+                     const std::string& what = "--set");
 
 // The material and interaction maps of the protocol configurations, read and written alike.
 void read_material(YamlSection s, Material& m);

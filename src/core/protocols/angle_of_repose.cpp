@@ -16,6 +16,7 @@
 #include <random>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
 #include <utility>
 
 #include "geometry/cone_wall.hpp"
@@ -283,75 +284,79 @@ AorConfig AorConfig::load(const std::string& path) {
 
 std::string AorConfig::to_yaml() const {
   YAML::Emitter e;
-  e.SetDoublePrecision(17);
+  // numbers as the shortest text that reads back exactly; everything else as it is
+  auto v = [](const auto& x) {
+    if constexpr (std::is_floating_point_v<std::decay_t<decltype(x)>>) return number_text(x);
+    else return x;
+  };
   e << YAML::BeginMap;
-  e << YAML::Key << "method" << YAML::Value << method;
+  e << YAML::Key << "method" << YAML::Value << v(method);
   e << YAML::Key << "geometry" << YAML::Value << YAML::BeginMap;
-  e << YAML::Key << "funnel_outlet_diameter" << YAML::Value << funnel_outlet_diameter;
-  e << YAML::Key << "funnel_top_diameter" << YAML::Value << funnel_top_diameter;
-  e << YAML::Key << "funnel_cone_height" << YAML::Value << funnel_cone_height;
-  e << YAML::Key << "funnel_cylinder_height" << YAML::Value << funnel_cylinder_height;
-  e << YAML::Key << "funnel_height" << YAML::Value << funnel_height;
-  e << YAML::Key << "lift_gap_diameters" << YAML::Value << lift_gap_diameters;
-  e << YAML::Key << "plate_diameter" << YAML::Value << plate_diameter;
-  e << YAML::Key << "cylinder_diameter" << YAML::Value << cylinder_diameter;
-  e << YAML::Key << "cylinder_height" << YAML::Value << cylinder_height;
-  e << YAML::Key << "lift_speed" << YAML::Value << lift_speed;
+  e << YAML::Key << "funnel_outlet_diameter" << YAML::Value << v(funnel_outlet_diameter);
+  e << YAML::Key << "funnel_top_diameter" << YAML::Value << v(funnel_top_diameter);
+  e << YAML::Key << "funnel_cone_height" << YAML::Value << v(funnel_cone_height);
+  e << YAML::Key << "funnel_cylinder_height" << YAML::Value << v(funnel_cylinder_height);
+  e << YAML::Key << "funnel_height" << YAML::Value << v(funnel_height);
+  e << YAML::Key << "lift_gap_diameters" << YAML::Value << v(lift_gap_diameters);
+  e << YAML::Key << "plate_diameter" << YAML::Value << v(plate_diameter);
+  e << YAML::Key << "cylinder_diameter" << YAML::Value << v(cylinder_diameter);
+  e << YAML::Key << "cylinder_height" << YAML::Value << v(cylinder_height);
+  e << YAML::Key << "lift_speed" << YAML::Value << v(lift_speed);
   e << YAML::EndMap;
   e << YAML::Key << "particles" << YAML::Value << YAML::BeginMap;
-  e << YAML::Key << "count" << YAML::Value << (unsigned long long)particles;
-  e << YAML::Key << "d50" << YAML::Value << d50;
+  e << YAML::Key << "count" << YAML::Value << v((unsigned long long)particles);
+  e << YAML::Key << "d50" << YAML::Value << v(d50);
   if (!size_distribution_yaml.empty())
     e << YAML::Key << "size_distribution" << YAML::Value << YAML::Load(size_distribution_yaml);
-  e << YAML::Key << "shape" << YAML::Value << shape;
-  e << YAML::Key << "fill_method" << YAML::Value << fill_method;
-  e << YAML::Key << "fill_max_volume_fraction" << YAML::Value << fill_max_volume_fraction;
+  e << YAML::Key << "shape" << YAML::Value << v(shape);
+  e << YAML::Key << "fill_method" << YAML::Value << v(fill_method);
+  e << YAML::Key << "fill_max_volume_fraction" << YAML::Value << v(fill_max_volume_fraction);
   e << YAML::EndMap;
   e << YAML::Key << "material" << YAML::Value;
   emit_material(e, material);
   e << YAML::Key << "wall_material" << YAML::Value;
   emit_material(e, wall_material);
   e << YAML::Key << "contact" << YAML::Value << YAML::BeginMap;
-  e << YAML::Key << "normal" << YAML::Value << contact.normal;
-  e << YAML::Key << "damping" << YAML::Value << contact.damping;
-  e << YAML::Key << "tangential" << YAML::Value << contact.tangential;
-  e << YAML::Key << "rolling" << YAML::Value << contact.rolling;
-  e << YAML::Key << "adhesion" << YAML::Value << contact.adhesion;
-  e << YAML::Key << "bond" << YAML::Value << contact.bond;
+  e << YAML::Key << "normal" << YAML::Value << v(contact.normal);
+  e << YAML::Key << "damping" << YAML::Value << v(contact.damping);
+  e << YAML::Key << "tangential" << YAML::Value << v(contact.tangential);
+  e << YAML::Key << "rolling" << YAML::Value << v(contact.rolling);
+  e << YAML::Key << "adhesion" << YAML::Value << v(contact.adhesion);
+  e << YAML::Key << "bond" << YAML::Value << v(contact.bond);
   e << YAML::EndMap;
   e << YAML::Key << "particle_particle" << YAML::Value;
   emit_interaction(e, particle_particle);
   e << YAML::Key << "particle_wall" << YAML::Value;
   emit_interaction(e, particle_wall);
-  e << YAML::Key << "gravity" << YAML::Value << gravity;
+  e << YAML::Key << "gravity" << YAML::Value << v(gravity);
   e << YAML::Key << "run" << YAML::Value << YAML::BeginMap;
-  e << YAML::Key << "seed" << YAML::Value << (unsigned long long)seed;
-  e << YAML::Key << "threads" << YAML::Value << threads;
-  e << YAML::Key << "time_step" << YAML::Value << time_step;
-  e << YAML::Key << "time_step_safety" << YAML::Value << time_step_safety;
-  e << YAML::Key << "settle_ke_per_particle" << YAML::Value << settle_ke_per_particle;
-  e << YAML::Key << "stop_ke_per_particle" << YAML::Value << stop_ke_per_particle;
-  e << YAML::Key << "min_settle_time" << YAML::Value << min_settle_time;
-  e << YAML::Key << "stall_time" << YAML::Value << stall_time;
-  e << YAML::Key << "max_time" << YAML::Value << max_time;
-  e << YAML::Key << "check_interval" << YAML::Value << check_interval;
-  e << YAML::Key << "progress_interval" << YAML::Value << progress_interval;
+  e << YAML::Key << "seed" << YAML::Value << v((unsigned long long)seed);
+  e << YAML::Key << "threads" << YAML::Value << v(threads);
+  e << YAML::Key << "time_step" << YAML::Value << v(time_step);
+  e << YAML::Key << "time_step_safety" << YAML::Value << v(time_step_safety);
+  e << YAML::Key << "settle_ke_per_particle" << YAML::Value << v(settle_ke_per_particle);
+  e << YAML::Key << "stop_ke_per_particle" << YAML::Value << v(stop_ke_per_particle);
+  e << YAML::Key << "min_settle_time" << YAML::Value << v(min_settle_time);
+  e << YAML::Key << "stall_time" << YAML::Value << v(stall_time);
+  e << YAML::Key << "max_time" << YAML::Value << v(max_time);
+  e << YAML::Key << "check_interval" << YAML::Value << v(check_interval);
+  e << YAML::Key << "progress_interval" << YAML::Value << v(progress_interval);
   e << YAML::EndMap;
   e << YAML::Key << "measure" << YAML::Value << YAML::BeginMap;
-  e << YAML::Key << "num_sections" << YAML::Value << measure.num_sections;
-  e << YAML::Key << "section_half_thickness_d50" << YAML::Value << measure.section_half_thickness_d50;
-  e << YAML::Key << "bin_width_d50" << YAML::Value << measure.bin_width_d50;
-  e << YAML::Key << "crop_top_d50" << YAML::Value << measure.crop_top_d50;
-  e << YAML::Key << "crop_bottom_d50" << YAML::Value << measure.crop_bottom_d50;
-  e << YAML::Key << "min_fit_fraction" << YAML::Value << measure.min_fit_fraction;
-  e << YAML::Key << "welsch_c" << YAML::Value << measure.welsch_c;
-  e << YAML::Key << "max_iterations" << YAML::Value << measure.max_iterations;
-  e << YAML::Key << "tolerance" << YAML::Value << measure.tolerance;
-  e << YAML::Key << "min_points_per_side" << YAML::Value << measure.min_points_per_side;
+  e << YAML::Key << "num_sections" << YAML::Value << v(measure.num_sections);
+  e << YAML::Key << "section_half_thickness_d50" << YAML::Value << v(measure.section_half_thickness_d50);
+  e << YAML::Key << "bin_width_d50" << YAML::Value << v(measure.bin_width_d50);
+  e << YAML::Key << "crop_top_d50" << YAML::Value << v(measure.crop_top_d50);
+  e << YAML::Key << "crop_bottom_d50" << YAML::Value << v(measure.crop_bottom_d50);
+  e << YAML::Key << "min_fit_fraction" << YAML::Value << v(measure.min_fit_fraction);
+  e << YAML::Key << "welsch_c" << YAML::Value << v(measure.welsch_c);
+  e << YAML::Key << "max_iterations" << YAML::Value << v(measure.max_iterations);
+  e << YAML::Key << "tolerance" << YAML::Value << v(measure.tolerance);
+  e << YAML::Key << "min_points_per_side" << YAML::Value << v(measure.min_points_per_side);
   e << YAML::EndMap;
   e << YAML::Key << "output" << YAML::Value << YAML::BeginMap;
-  e << YAML::Key << "dir" << YAML::Value << output_dir;
-  e << YAML::Key << "vtk_interval" << YAML::Value << vtk_interval;
+  e << YAML::Key << "dir" << YAML::Value << v(output_dir);
+  e << YAML::Key << "vtk_interval" << YAML::Value << v(vtk_interval);
   e << YAML::EndMap;
   e << YAML::EndMap;
   return std::string(e.c_str()) + "\n";
