@@ -24,12 +24,6 @@ namespace regolith::calibration {
 namespace fs = std::filesystem;
 namespace {
 
-std::string fmt(double x, int digits = 6) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%.*g", digits, x);
-  return b;
-}
-
 std::string squote(const std::string& s) { return "'" + s + "'"; }
 
 std::string param_label(std::size_t i, const std::string& name) {
@@ -114,7 +108,7 @@ void apply_point(AorConfig& c, const ParameterSpace& space, const Eigen::VectorX
 std::string point_text(const ParameterSpace& space, const Eigen::VectorXd& x) {
   std::string s;
   for (std::size_t i = 0; i < space.size(); ++i)
-    s += (i ? ", " : "") + space[i].name + "=" + fmt(x[Eigen::Index(i)], 5);
+    s += (i ? ", " : "") + space[i].name + "=" + number_text(x[Eigen::Index(i)], 5);
   return s;
 }
 
@@ -212,12 +206,12 @@ void AorCalibrationOptions::validate() const {
     if (!is_known_parameter(p.name))
       throw std::invalid_argument(label + ": unknown parameter; known: " + known_parameters());
     if (!seen.insert(p.name).second) throw std::invalid_argument(label + ": given twice");
-    if (!std::isfinite(p.lo)) throw std::invalid_argument(label + ".lo: not finite (" + fmt(p.lo) + ")");
-    if (!std::isfinite(p.hi)) throw std::invalid_argument(label + ".hi: not finite (" + fmt(p.hi) + ")");
+    if (!std::isfinite(p.lo)) throw std::invalid_argument(label + ".lo: not finite (" + number_text(p.lo, 6) + ")");
+    if (!std::isfinite(p.hi)) throw std::invalid_argument(label + ".hi: not finite (" + number_text(p.hi, 6) + ")");
     if (p.lo > p.hi)
-      throw std::invalid_argument(label + ": lo (" + fmt(p.lo) + ") > hi (" + fmt(p.hi) + ")");
+      throw std::invalid_argument(label + ": lo (" + number_text(p.lo, 6) + ") > hi (" + number_text(p.hi, 6) + ")");
     if (p.lo == p.hi)
-      throw std::invalid_argument(label + ": lo == hi (" + fmt(p.lo) +
+      throw std::invalid_argument(label + ": lo == hi (" + number_text(p.lo, 6) +
                                   "): a fixed value is not calibrated; set it in the base config");
     const std::pair<const char*, double> bounds[2] = {{"lo", p.lo}, {"hi", p.hi}};
     for (const auto& [which, v] : bounds) {
@@ -226,7 +220,7 @@ void AorCalibrationOptions::validate() const {
         c.set_parameter(p.name, v);
         c.validate();
       } catch (const std::invalid_argument& e) {
-        throw std::invalid_argument(label + "." + which + " = " + fmt(v) + " rejected: " + e.what());
+        throw std::invalid_argument(label + "." + which + " = " + number_text(v, 6) + " rejected: " + e.what());
       }
     }
     const auto readers = readers_of(p.name, base.contact);
@@ -244,10 +238,10 @@ void AorCalibrationOptions::validate() const {
     throw std::invalid_argument("model: " + squote(model) + " is not one of auto, linear, quadratic, stepwise");
   if (recording_set.empty()) {
     if (!std::isfinite(target_angle_deg) || target_angle_deg <= 0 || target_angle_deg >= 90)
-      throw std::invalid_argument("target_angle_deg: " + fmt(target_angle_deg) +
+      throw std::invalid_argument("target_angle_deg: " + number_text(target_angle_deg, 6) +
                                   " (needs a finite angle in (0, 90) deg, or a recording_set)");
     if (!std::isfinite(target_std_deg) || target_std_deg <= 0)
-      throw std::invalid_argument("target_std_deg: " + fmt(target_std_deg) + " (needs a finite value > 0)");
+      throw std::invalid_argument("target_std_deg: " + number_text(target_std_deg, 6) + " (needs a finite value > 0)");
   } else {
     std::error_code ec;
     const fs::path p(recording_set);
@@ -256,7 +250,7 @@ void AorCalibrationOptions::validate() const {
       throw std::invalid_argument("recording_set: " + squote(recording_set) +
                                   (fs::is_directory(p, ec) ? " has no manifest.yaml" : " not found"));
     if (!std::isnan(target_std_deg) && !(target_std_deg > 0))
-      throw std::invalid_argument("target_std_deg: " + fmt(target_std_deg) + " (needs a value > 0)");
+      throw std::invalid_argument("target_std_deg: " + number_text(target_std_deg, 6) + " (needs a value > 0)");
   }
   if (confirm && confirmation_runs < 1)
     throw std::invalid_argument("confirmation_runs: " + std::to_string(confirmation_runs) + " (needs >= 1)");
@@ -309,7 +303,7 @@ AorTarget resolve_aor_target(const AorCalibrationOptions& o) {
   } else if (std::isfinite(o.target_std_deg)) {
     t.target.std = o.target_std_deg;
     t.warnings.push_back("recording " + squote(rec->id) + " has no angle_of_repose_deg_std; using target_std_deg " +
-                         fmt(o.target_std_deg));
+                         number_text(o.target_std_deg, 6));
   } else {
     throw std::invalid_argument("target_std_deg: recording " + squote(rec->id) +
                                 " has no angle_of_repose_deg_std; give target_std_deg");
@@ -363,13 +357,13 @@ std::vector<double> AorCalibrationResult::answer() const {
 std::string AorCalibrationResult::summary() const {
   std::ostringstream s;
   s << design << " design, " << runs.size() << " runs (" << failed_runs << " failed); " << model.equation(4)
-    << " [" << model_kind << ", R^2 " << fmt(r_squared, 4) << "]; answer";
+    << " [" << model_kind << ", R^2 " << number_text(r_squared, 4) << "]; answer";
   for (std::size_t i = 0; i < space.size(); ++i)
-    s << (i ? ", " : " ") << space[i].name << " = " << fmt(inverse.point[Eigen::Index(i)], 4) << " ["
-      << fmt(inverse.lower[Eigen::Index(i)], 4) << ", " << fmt(inverse.upper[Eigen::Index(i)], 4) << "]";
-  s << "; predicted " << fmt(inverse.predicted.size() ? inverse.predicted[0] : NAN, 4) << " deg";
-  if (confirmed) s << ", confirmed " << fmt(confirmed_angle_deg, 4) << " +- " << fmt(confirmed_angle_std_deg, 3) << " deg";
-  s << "; target " << fmt(target.value, 4) << " +- " << fmt(target.std, 3) << " deg ("
+    s << (i ? ", " : " ") << space[i].name << " = " << number_text(inverse.point[Eigen::Index(i)], 4) << " ["
+      << number_text(inverse.lower[Eigen::Index(i)], 4) << ", " << number_text(inverse.upper[Eigen::Index(i)], 4) << "]";
+  s << "; predicted " << number_text(inverse.predicted.size() ? inverse.predicted[0] : NAN, 4) << " deg";
+  if (confirmed) s << ", confirmed " << number_text(confirmed_angle_deg, 4) << " +- " << number_text(confirmed_angle_std_deg, 3) << " deg";
+  s << "; target " << number_text(target.value, 4) << " +- " << number_text(target.std, 3) << " deg ("
     << (within_target_std ? "within" : "NOT within") << " target std)";
   if (!inverse.reachable) s << "; " << inverse.message;
   if (!material_yaml.empty()) s << "; material " << material_yaml;
@@ -408,7 +402,7 @@ AorCalibrationResult run_aor_calibration(const AorCalibrationOptions& o, const A
   const std::size_t k = design.space.size();
   phase("design", 0.0,
         o.design + " design: " + std::to_string(n) + " runs over " + std::to_string(k) + " parameters; target " +
-            fmt(res.target.value, 4) + " +- " + fmt(res.target.std, 3) + " deg (" + res.target_source + ")");
+            number_text(res.target.value, 4) + " +- " + number_text(res.target.std, 3) + " deg (" + res.target_source + ")");
 
   std::vector<AorConfig> configs;
   configs.reserve(n);
@@ -531,7 +525,7 @@ AorCalibrationResult run_aor_calibration(const AorCalibrationOptions& o, const A
   }
 
   // ---- inverse
-  phase("inverse", 0.03 + run_share, "solving for " + fmt(res.target.value, 4) + " deg");
+  phase("inverse", 0.03 + run_share, "solving for " + number_text(res.target.value, 4) + " deg");
   res.inverse = solve_inverse(res.model, res.target, o.inverse);
   if (!res.inverse.reachable) res.warnings.push_back(res.inverse.message);
   res.calibrated = target.base;
@@ -575,9 +569,9 @@ AorCalibrationResult run_aor_calibration(const AorCalibrationOptions& o, const A
       res.confirmed_angle_std_deg = sd;
       res.within_target_std = std::abs(mean - res.target.value) <= res.target.std;
       if (!res.within_target_std)
-        res.warnings.push_back("confirmation " + fmt(mean, 4) + " deg is outside the target " + fmt(res.target.value, 4) +
-                               " +- " + fmt(res.target.std, 3) + " deg (model predicted " +
-                               fmt(res.inverse.predicted[0], 4) + ")");
+        res.warnings.push_back("confirmation " + number_text(mean, 4) + " deg is outside the target " + number_text(res.target.value, 4) +
+                               " +- " + number_text(res.target.std, 3) + " deg (model predicted " +
+                               number_text(res.inverse.predicted[0], 4) + ")");
     } else {
       res.within_target_std = false;
     }
@@ -599,11 +593,11 @@ AorCalibrationResult run_aor_calibration(const AorCalibrationOptions& o, const A
     f << ",angle_deg,angle_std_deg,ok,predicted_deg\n";
     for (std::size_t r = 0; r < n; ++r) {
       f << r;
-      for (std::size_t i = 0; i < k; ++i) f << "," << fmt(design.points(Eigen::Index(r), Eigen::Index(i)), 10);
+      for (std::size_t i = 0; i < k; ++i) f << "," << number_text(design.points(Eigen::Index(r), Eigen::Index(i)), 10);
       const AorResult& a = res.runs[r];
       const bool ok = std::isfinite(res.angles[Eigen::Index(r)]);
-      f << "," << (ok ? fmt(a.angle_deg, 8) : "nan") << "," << (ok ? fmt(a.angle_std_deg, 6) : "nan") << ","
-        << (ok ? 1 : 0) << "," << fmt(res.predicted[Eigen::Index(r)], 8) << "\n";
+      f << "," << (ok ? number_text(a.angle_deg, 8) : "nan") << "," << (ok ? number_text(a.angle_std_deg, 6) : "nan") << ","
+        << (ok ? 1 : 0) << "," << number_text(res.predicted[Eigen::Index(r)], 8) << "\n";
     }
     if (!f) throw std::runtime_error("cannot write " + res.runs_csv);
     res.aor_config_yaml = (fs::path(o.output_dir) / "calibrated_aor.yaml").string();

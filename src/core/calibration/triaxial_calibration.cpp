@@ -33,11 +33,6 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-std::string fmt(double x, int digits = 6) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%.*g", digits, x);
-  return b;
-}
 std::string squote(const std::string& s) { return "'" + s + "'"; }
 
 bool is_known_parameter(const std::string& name) {
@@ -77,7 +72,7 @@ void apply_point(TriaxialConfig& c, const ParameterSpace& space, const Eigen::Ve
 
 std::string point_text(const ParameterSpace& space, const Eigen::VectorXd& x) {
   std::string s;
-  for (std::size_t i = 0; i < space.size(); ++i) s += (i ? ", " : "") + space[i].name + "=" + fmt(x[Eigen::Index(i)], 5);
+  for (std::size_t i = 0; i < space.size(); ++i) s += (i ? ", " : "") + space[i].name + "=" + number_text(x[Eigen::Index(i)], 5);
   return s;
 }
 
@@ -151,10 +146,10 @@ void TriaxialCalibrationOptions::validate() const {
       throw std::invalid_argument(label + ": a condition of the recordings (applied from the recording set), "
                                           "not a parameter to calibrate");
     if (!seen.insert(p.name).second) throw std::invalid_argument(label + ": given twice");
-    if (!std::isfinite(p.lo)) throw std::invalid_argument(label + ".lo: not finite (" + fmt(p.lo) + ")");
-    if (!std::isfinite(p.hi)) throw std::invalid_argument(label + ".hi: not finite (" + fmt(p.hi) + ")");
+    if (!std::isfinite(p.lo)) throw std::invalid_argument(label + ".lo: not finite (" + number_text(p.lo, 6) + ")");
+    if (!std::isfinite(p.hi)) throw std::invalid_argument(label + ".hi: not finite (" + number_text(p.hi, 6) + ")");
     if (!(p.lo < p.hi))
-      throw std::invalid_argument(label + ": lo (" + fmt(p.lo) + ") must be < hi (" + fmt(p.hi) +
+      throw std::invalid_argument(label + ": lo (" + number_text(p.lo, 6) + ") must be < hi (" + number_text(p.hi, 6) +
                                   "); a fixed value belongs in the base config");
     if (p.name == "rolling_friction" && base.contact.rolling == "none")
       throw std::invalid_argument(label + ": the contact model does not read it (rolling: none); choose "
@@ -168,7 +163,7 @@ void TriaxialCalibrationOptions::validate() const {
       try {
         c.set_parameter(p.name, v);
       } catch (const std::invalid_argument& e) {
-        throw std::invalid_argument(label + "." + which + " = " + fmt(v) + " rejected: " + e.what());
+        throw std::invalid_argument(label + "." + which + " = " + number_text(v, 6) + " rejected: " + e.what());
       }
     }
   }
@@ -185,11 +180,11 @@ void TriaxialCalibrationOptions::validate() const {
     throw std::invalid_argument("model: quadratic needs >= 3 factorial levels (levels = " +
                                 std::to_string(factorial_levels(*this)) + ")");
   if (!(std::isfinite(peak_tolerance) && peak_tolerance > 0 && peak_tolerance < 1))
-    throw std::invalid_argument("peak_tolerance: " + fmt(peak_tolerance) + " (needs a relative error in (0, 1))");
+    throw std::invalid_argument("peak_tolerance: " + number_text(peak_tolerance, 6) + " (needs a relative error in (0, 1))");
   if (!(std::isfinite(phi_tolerance_deg) && phi_tolerance_deg > 0))
-    throw std::invalid_argument("phi_tolerance_deg: " + fmt(phi_tolerance_deg) + " (needs a finite value > 0)");
+    throw std::invalid_argument("phi_tolerance_deg: " + number_text(phi_tolerance_deg, 6) + " (needs a finite value > 0)");
   if (!(std::isfinite(sample_scale) && sample_scale >= 0 && sample_scale <= 1))
-    throw std::invalid_argument("sample_scale: " + fmt(sample_scale) + " (needs [0, 1]; 0 = keep base's size)");
+    throw std::invalid_argument("sample_scale: " + number_text(sample_scale, 6) + " (needs [0, 1]; 0 = keep base's size)");
   if (max_processes < 0) throw std::invalid_argument("max_processes: negative (" + std::to_string(max_processes) + ")");
   if (recording_set.empty()) throw std::invalid_argument("recording_set: empty (a folder or manifest.yaml is needed)");
   {
@@ -216,7 +211,7 @@ TriaxialTargets resolve_triaxial_targets(const TriaxialCalibrationOptions& o) {
     }
     const double q = r->measured_value("peak_deviatoric_stress_pa");
     if (!(q > 0))
-      throw std::invalid_argument("recording_set: recording " + squote(r->id) + " peak_deviatoric_stress_pa " + fmt(q) +
+      throw std::invalid_argument("recording_set: recording " + squote(r->id) + " peak_deviatoric_stress_pa " + number_text(q, 6) +
                                   " must be > 0");
     TriaxialConfig c = o.base;
     c.output_dir.clear();
@@ -225,7 +220,7 @@ TriaxialTargets resolve_triaxial_targets(const TriaxialCalibrationOptions& o) {
       try {
         c.set_parameter(param, v);
       } catch (const std::invalid_argument& e) {
-        throw std::invalid_argument(where + cond + " = " + fmt(v) + " rejected: " + e.what());
+        throw std::invalid_argument(where + cond + " = " + number_text(v, 6) + " rejected: " + e.what());
       }
     };
     apply("confining_stress_pa", "confining_stress", r->condition("confining_stress_pa"));
@@ -240,15 +235,15 @@ TriaxialTargets resolve_triaxial_targets(const TriaxialCalibrationOptions& o) {
         s.validate();
       } catch (const std::invalid_argument& e) {
         throw std::invalid_argument(where + "sample_height_m / sample_diameter_m x sample_scale " +
-                                    fmt(o.sample_scale) + " rejected: " + e.what());
+                                    number_text(o.sample_scale, 6) + " rejected: " + e.what());
       }
       c = s;
       if (o.sample_scale != 1)
-        t.warnings.push_back("recording " + squote(r->id) + ": sample " + fmt(c.height * 1e3, 4) + " x " +
-                             fmt(c.diameter * 1e3, 4) + " mm (the recording's x " + fmt(o.sample_scale, 3) + ")");
+        t.warnings.push_back("recording " + squote(r->id) + ": sample " + number_text(c.height * 1e3, 4) + " x " +
+                             number_text(c.diameter * 1e3, 4) + " mm (the recording's x " + number_text(o.sample_scale, 3) + ")");
     } else if (o.sample_scale == 0 && (r->has_condition("sample_height_m") || r->has_condition("sample_diameter_m"))) {
       t.warnings.push_back("recording " + squote(r->id) + ": its sample size is not applied (sample_scale 0); the runs use " +
-                           fmt(c.height * 1e3, 4) + " x " + fmt(c.diameter * 1e3, 4) + " mm");
+                           number_text(c.height * 1e3, 4) + " x " + number_text(c.diameter * 1e3, 4) + " mm");
     }
     if (r->has_condition("axial_strain_rate_1_s")) apply("axial_strain_rate_1_s", "axial_strain_rate", r->condition("axial_strain_rate_1_s"));
     for (const ParameterRange& p : o.parameters)
@@ -280,19 +275,19 @@ std::string TriaxialCalibrationResult::summary() const {
   s << design << " design, " << design_points << " points x " << recording_ids.size() << " recordings = "
     << simulations << " simulations (" << failed_runs << " failed), " << model_kind << " models of the peaks\n";
   for (std::size_t i = 0; i < parameter_names.size() && i < best.size(); ++i)
-    s << "  " << parameter_names[i] << " = " << fmt(best[i], 5)
-      << (i < lower.size() && i < upper.size() ? " [" + fmt(lower[i], 4) + ", " + fmt(upper[i], 4) + "]" : "") << "\n";
+    s << "  " << parameter_names[i] << " = " << number_text(best[i], 5)
+      << (i < lower.size() && i < upper.size() ? " [" + number_text(lower[i], 4) + ", " + number_text(upper[i], 4) + "]" : "") << "\n";
   // (a campaign that stopped before the comparison has no simulated peaks: only what it has)
   for (std::size_t j = 0; j < recording_ids.size() && j < simulated_peaks.size() && j < peak_errors.size(); ++j)
-    s << "  " << recording_ids[j] << ": sigma3 " << fmt(confining_stresses[j] / 1e3, 4) << " kPa, peak q measured "
-      << fmt(measured_peaks[j] / 1e3, 4) << " kPa, " << (confirmed ? "simulated " : "predicted ")
-      << fmt(simulated_peaks[j] / 1e3, 4) << " kPa (" << (peak_errors[j] >= 0 ? "+" : "") << fmt(100 * peak_errors[j], 3)
+    s << "  " << recording_ids[j] << ": sigma3 " << number_text(confining_stresses[j] / 1e3, 4) << " kPa, peak q measured "
+      << number_text(measured_peaks[j] / 1e3, 4) << " kPa, " << (confirmed ? "simulated " : "predicted ")
+      << number_text(simulated_peaks[j] / 1e3, 4) << " kPa (" << (peak_errors[j] >= 0 ? "+" : "") << number_text(100 * peak_errors[j], 3)
       << " %)\n";
   if (peak_errors.empty()) return s.str();
   if (has_mohr_coulomb)
-    s << "  Mohr-Coulomb: measured phi " << fmt(measured_phi_deg, 4) << " deg, c " << fmt(measured_c_pa / 1e3, 3)
-      << " kPa; simulated phi " << fmt(simulated_phi_deg, 4) << " deg, c " << fmt(simulated_c_pa / 1e3, 3) << " kPa\n";
-  s << "  max |peak error| " << fmt(100 * max_peak_error, 3) << " % (" << (within_tolerance ? "within" : "NOT within")
+    s << "  Mohr-Coulomb: measured phi " << number_text(measured_phi_deg, 4) << " deg, c " << number_text(measured_c_pa / 1e3, 3)
+      << " kPa; simulated phi " << number_text(simulated_phi_deg, 4) << " deg, c " << number_text(simulated_c_pa / 1e3, 3) << " kPa\n";
+  s << "  max |peak error| " << number_text(100 * max_peak_error, 3) << " % (" << (within_tolerance ? "within" : "NOT within")
     << " tolerance)" << (has_mohr_coulomb ? std::string(", phi ") + (phi_within_tolerance ? "within" : "NOT within") + " tolerance" : "");
   return s.str();
 }
@@ -399,7 +394,7 @@ TriaxialCalibrationResult calibrate_triaxial(const TriaxialCalibrationOptions& o
         ++res.failed_runs;
         const std::string why = run_name(r, tg.ids[j]) + " (" +
                                 point_text(space, design.points.row(Eigen::Index(r)).transpose()) + "): " +
-                                (a.ok ? "peak q " + fmt(a.peak_deviatoric_stress) + " <= 0" : a.error);
+                                (a.ok ? "peak q " + number_text(a.peak_deviatoric_stress, 6) + " <= 0" : a.error);
         res.warnings.push_back("failed " + why);
         if (listed++ < 3) failures += (failures.empty() ? "" : "; ") + why;
       }
@@ -473,7 +468,7 @@ TriaxialCalibrationResult calibrate_triaxial(const TriaxialCalibrationOptions& o
   for (std::size_t i = 0; i < k; ++i) {
     const double w = space[i].hi - space[i].lo;
     if (res.best[i] <= space[i].lo + 1e-3 * w || res.best[i] >= space[i].hi - 1e-3 * w)
-      res.warnings.push_back("answer on the bound of " + space[i].name + " (" + fmt(res.best[i], 4) +
+      res.warnings.push_back("answer on the bound of " + space[i].name + " (" + number_text(res.best[i], 4) +
                              "): the best point may lie outside the box");
   }
   res.calibrated = tg.configs.front();
@@ -537,12 +532,12 @@ TriaxialCalibrationResult calibrate_triaxial(const TriaxialCalibrationOptions& o
   {
     std::ostringstream msg;
     if (confirm_failed) msg << "confirmation failed (simulated_peaks hold the model predictions); ";
-    msg << "answer " << point_text(space, inv.point) << "; max |peak error| " << fmt(100 * res.max_peak_error, 3)
+    msg << "answer " << point_text(space, inv.point) << "; max |peak error| " << number_text(100 * res.max_peak_error, 3)
         << " % (" << (o.confirm && res.confirmed ? "confirmed" : "predicted") << ", tolerance "
-        << fmt(100 * o.peak_tolerance, 3) << " %: " << (res.within_tolerance ? "within" : "NOT within") << ")";
+        << number_text(100 * o.peak_tolerance, 3) << " %: " << (res.within_tolerance ? "within" : "NOT within") << ")";
     if (res.has_mohr_coulomb)
-      msg << "; phi " << fmt(res.simulated_phi_deg, 4) << " vs measured " << fmt(res.measured_phi_deg, 4) << " deg ("
-          << (res.phi_within_tolerance ? "within" : "NOT within") << " " << fmt(o.phi_tolerance_deg, 3) << " deg)";
+      msg << "; phi " << number_text(res.simulated_phi_deg, 4) << " vs measured " << number_text(res.measured_phi_deg, 4) << " deg ("
+          << (res.phi_within_tolerance ? "within" : "NOT within") << " " << number_text(o.phi_tolerance_deg, 3) << " deg)";
     res.message = msg.str();
   }
 
@@ -562,11 +557,11 @@ TriaxialCalibrationResult calibrate_triaxial(const TriaxialCalibrationOptions& o
     for (std::size_t r = 0; r < n; ++r) {
       f << r;
       const Eigen::VectorXd x = design.points.row(Eigen::Index(r)).transpose();
-      for (std::size_t i = 0; i < k; ++i) f << "," << fmt(x[Eigen::Index(i)], 10);
+      for (std::size_t i = 0; i < k; ++i) f << "," << number_text(x[Eigen::Index(i)], 10);
       for (std::size_t j = 0; j < m; ++j) {
         const double p = models[j].predict(x);
-        f << "," << (std::isfinite(res.peaks[r][j]) ? fmt(res.peaks[r][j], 8) : "nan") << ","
-          << fmt(o.log_response ? std::exp(p) : p, 8);
+        f << "," << (std::isfinite(res.peaks[r][j]) ? number_text(res.peaks[r][j], 8) : "nan") << ","
+          << number_text(o.log_response ? std::exp(p) : p, 8);
       }
       f << "\n";
     }

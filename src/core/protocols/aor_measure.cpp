@@ -8,6 +8,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "io/yaml_section.hpp"
+
 namespace regolith {
 namespace {
 
@@ -24,12 +26,6 @@ double median_of(std::vector<double> v) {
     m = 0.5 * (m + lower);
   }
   return m;
-}
-
-std::string fmt(double v, int precision = 4) {
-  std::ostringstream os;
-  os << std::setprecision(precision) << v;
-  return os.str();
 }
 
 [[noreturn]] void bad_option(const std::string& field, const std::string& why) {
@@ -211,7 +207,7 @@ AorMeasurement measure_angle_of_repose(const std::vector<Eigen::Vector3d>& cente
       throw std::invalid_argument("measure_angle_of_repose: centers[" + std::to_string(i) + "] is not finite");
     if (!std::isfinite(radii[i]) || radii[i] <= 0.0)
       throw std::invalid_argument("measure_angle_of_repose: radii[" + std::to_string(i) +
-                                  "] must be finite and > 0 (got " + fmt(radii[i]) + ")");
+                                  "] must be finite and > 0 (got " + number_text(radii[i], 4) + ")");
   }
   check_options(opt);
 
@@ -243,10 +239,10 @@ AorMeasurement measure_angle_of_repose(const std::vector<Eigen::Vector3d>& cente
   }
   if (m.n_particles_above_plate == 0)
     throw std::invalid_argument("measure_angle_of_repose: no particle top lies above opt.plate_z_m = " +
-                                fmt(opt.plate_z_m));
+                                number_text(opt.plate_z_m, 4));
   const double off = std::hypot(cx, cy) / static_cast<double>(m.n_particles_above_plate);
   if (off > 5.0 * d50)
-    m.warnings.push_back("the particles' horizontal centroid is " + fmt(off / d50, 3) +
+    m.warnings.push_back("the particles' horizontal centroid is " + number_text(off / d50, 3) +
                          " d50 from the given axis (axis_x_m, axis_y_m): check the axis");
 
   const std::size_t nbins = static_cast<std::size_t>(std::floor(rho_max / bw)) + 1;
@@ -285,10 +281,10 @@ AorMeasurement measure_angle_of_repose(const std::vector<Eigen::Vector3d>& cente
   const double allowed = (1.0 - opt.min_fit_fraction) * m.pile_height_m;
   if (ct + cb > allowed) {
     const double f = (ct + cb) > 0.0 ? allowed / (ct + cb) : 0.0;
-    m.warnings.push_back("pile height " + fmt(m.pile_height_m) + " m = " + fmt(m.pile_height_m / d50, 3) +
-                         " d50 is too small for the requested crop (top " + fmt(opt.crop_top_d50, 3) +
-                         " d50 + bottom " + fmt(opt.crop_bottom_d50, 3) + " d50); crop reduced to top " +
-                         fmt(ct * f / d50, 3) + " d50 + bottom " + fmt(cb * f / d50, 3) + " d50");
+    m.warnings.push_back("pile height " + number_text(m.pile_height_m, 4) + " m = " + number_text(m.pile_height_m / d50, 3) +
+                         " d50 is too small for the requested crop (top " + number_text(opt.crop_top_d50, 3) +
+                         " d50 + bottom " + number_text(opt.crop_bottom_d50, 3) + " d50); crop reduced to top " +
+                         number_text(ct * f / d50, 3) + " d50 + bottom " + number_text(cb * f / d50, 3) + " d50");
     ct *= f;
     cb *= f;
     m.crop_reduced = true;
@@ -359,8 +355,8 @@ AorMeasurement measure_angle_of_repose(const std::vector<Eigen::Vector3d>& cente
     m.warnings.push_back(std::to_string(not_converged) + " side fits reached opt.max_iterations = " +
                          std::to_string(opt.max_iterations) + " without converging");
   if (m.sides.empty()) {
-    std::string msg = "measure_angle_of_repose: no side could be fitted (pile height " + fmt(m.pile_height_m) +
-                      " m, fit band " + fmt(m.fit_z_min_m) + " .. " + fmt(m.fit_z_max_m) + " m)";
+    std::string msg = "measure_angle_of_repose: no side could be fitted (pile height " + number_text(m.pile_height_m, 4) +
+                      " m, fit band " + number_text(m.fit_z_min_m, 4) + " .. " + number_text(m.fit_z_max_m, 4) + " m)";
     throw std::runtime_error(msg);
   }
 
