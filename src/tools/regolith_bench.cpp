@@ -11,6 +11,7 @@
 // and times --steps steps at dt = 6.5 us, skin 0.75 mm. Contact law, particle-particle and
 // particle-plate alike: hertz + restitution (e = 0.3) + mindlin_history (friction 0.5) + epsd2
 // (rolling friction 0.3), E = 45 MPa, nu = 0.3. Prints `particle_steps_per_s <value>` last.
+#include <sched.h>
 #include <sys/wait.h>
 #include <time.h>
 #include <unistd.h>
@@ -330,6 +331,18 @@ void load_cache(const std::string& path, World& w, CacheHeader& h) {
   w.initialise();  // first forces again, now with the history in place
 }
 
+// The CPUs this process may run on ("0", "0,1"): the vCPUs of a VM can differ in speed, so a
+// one-thread figure means little without it (bench/README.md, session 7).
+std::string allowed_cpus() {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (sched_getaffinity(0, sizeof set, &set) != 0) return "unknown";
+  std::string out;
+  for (int c = 0; c < CPU_SETSIZE; ++c)
+    if (CPU_ISSET(c, &set)) out += (out.empty() ? "" : ",") + std::to_string(c);
+  return out;
+}
+
 int run(const Args& a) {
   const std::string path = cache_path(a);
   if (!std::ifstream(path)) {
@@ -395,7 +408,8 @@ int run(const Args& a) {
               (unsigned long long)w.prediction_misses(), w.pair_window());
   // CPU time of the window against wall x threads: well below 1 means the machine was busy
   // with other work (or the threads waited on each other).
-  std::printf("cpu_s_window %.3f cpu_utilisation %.2f\n", cpu, cpu / (s * a.threads));
+  std::printf("cpu_s_window %.3f cpu_utilisation %.2f cpus_allowed %s\n", cpu, cpu / (s * a.threads),
+              allowed_cpus().c_str());
   if (a.phases) {  // where the window's time went, per particle-step
     const PhaseTimes& ph = w.phase_times();
     const double k = 1e9 / (double(n) * a.steps);
