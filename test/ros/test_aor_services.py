@@ -16,7 +16,6 @@ import math
 import os
 import sys
 import tempfile
-import threading
 import time
 import unittest
 
@@ -27,41 +26,16 @@ from regolith.msg import AngleOfReposeResult, CalibrationResult, Progress
 from regolith.srv import Calibrate, CalibrateRequest, RunAor, RunAorRequest
 from sensor_msgs.msg import PointCloud2
 from visualization_msgs.msg import MarkerArray
+from topic_collector import Collector
 
 PKG = "regolith"
-
-
-class Collector:
-    def __init__(self):
-        self.lock = threading.Lock()
-        self.aor = []
-        self.progress = []
-        self.calibration = []
-        self.clouds = []
-        self.markers = []
-
-    def add(self, name):
-        def cb(msg):
-            with self.lock:
-                getattr(self, name).append(msg)
-        return cb
-
-    def wait(self, name, pred, timeout):
-        end = time.time() + timeout
-        while time.time() < end and not rospy.is_shutdown():
-            with self.lock:
-                for m in getattr(self, name):
-                    if pred(m):
-                        return m
-            time.sleep(0.1)
-        return None
 
 
 class TestAorServices(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         rospy.init_node("test_aor_services", anonymous=True)
-        cls.c = Collector()
+        cls.c = Collector("aor", "progress", "calibration", "clouds", "markers")
         rospy.Subscriber("/aor/result", AngleOfReposeResult, cls.c.add("aor"))
         rospy.Subscriber("/calibration/progress", Progress, cls.c.add("progress"))
         rospy.Subscriber("/calibration/result", CalibrationResult, cls.c.add("calibration"))

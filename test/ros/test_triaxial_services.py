@@ -24,7 +24,6 @@ import math
 import os
 import sys
 import tempfile
-import threading
 import time
 import unittest
 
@@ -32,35 +31,11 @@ import rospy
 import rostest
 from regolith.msg import CalibrationResult, Progress, TriaxialCompressionResult
 from regolith.srv import Calibrate, CalibrateRequest, RunTriaxial, RunTriaxialRequest
+from topic_collector import Collector
 
 PKG = "regolith"
 # The tiny sample of tests 03-05: about 120 spheres in the node's 35 x 70 mm cell, sheared to 2 %.
 TINY = dict(parameter_names=["max_axial_strain"], parameter_values=[0.02], particles=120)
-
-
-class Collector:
-    def __init__(self):
-        self.lock = threading.Lock()
-        self.results = []
-        self.progress = []
-        self.calibration = []
-        self.calibration_progress = []
-
-    def add(self, name):
-        def cb(msg):
-            with self.lock:
-                getattr(self, name).append(msg)
-        return cb
-
-    def wait(self, name, pred, timeout):
-        end = time.time() + timeout
-        while time.time() < end and not rospy.is_shutdown():
-            with self.lock:
-                for m in getattr(self, name):
-                    if pred(m):
-                        return m
-            time.sleep(0.1)
-        return None
 
 
 def tiny(**kw):
@@ -74,7 +49,7 @@ class TestTriaxialServices(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         rospy.init_node("test_triaxial_services", anonymous=True)
-        cls.c = Collector()
+        cls.c = Collector("results", "progress", "calibration", "calibration_progress")
         rospy.Subscriber("/triaxial/result", TriaxialCompressionResult, cls.c.add("results"))
         rospy.Subscriber("/triaxial/progress", Progress, cls.c.add("progress"))
         rospy.Subscriber("/calibration/result", CalibrationResult, cls.c.add("calibration"))
