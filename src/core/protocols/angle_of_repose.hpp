@@ -13,6 +13,7 @@
 #include "contact/contact_model.hpp"
 #include "material/material.hpp"
 #include "protocols/aor_measure.hpp"
+#include "world/size_distribution.hpp"
 
 namespace YAML {
 class Node;
@@ -68,7 +69,8 @@ struct AorConfig {
 
   static AorConfig from_yaml(const YAML::Node& n, const std::string& file);
   static AorConfig load(const std::string& path);  // from_yaml of a file (errors name the file)
-  // Every field as YAML in the layout from_yaml reads (doubles with 17 digits: exact round trip).
+  // Every field as YAML in the layout from_yaml reads (numbers as the shortest text that reads
+  // back exactly: an exact round trip).
   std::string to_yaml() const;
   // Sets a named physical parameter: friction, rolling_friction, restitution,
   // tangential_stiffness_ratio, surface_energy, adhesive_distance, adhesive_force_fraction
@@ -77,6 +79,11 @@ struct AorConfig {
   void set_parameter(const std::string& name, double value);
   static std::vector<std::string> parameter_names();
   void validate() const;               // std::invalid_argument naming the field
+  // The particles' sizes: size_distribution_yaml when given, else all of diameter d50
+  // (std::invalid_argument naming particles.size_distribution when it does not parse).
+  SizeDistribution size_distribution() const;
+  // The clump template file `shape` names (relative paths also against the source tree).
+  std::string shape_path() const;
   double get_parameter(const std::string& name) const;  // same names as set_parameter
 };
 
