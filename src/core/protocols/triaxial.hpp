@@ -35,6 +35,7 @@
 #include "contact/contact_model.hpp"
 #include "contact/parallel_bond.hpp"
 #include "material/material.hpp"
+#include "world/size_distribution.hpp"
 
 namespace YAML {
 class Node;
@@ -103,6 +104,12 @@ struct TriaxialConfig {
   double get_parameter(const std::string& name) const;
   static std::vector<std::string> parameter_names();
   void validate() const;                  // std::invalid_argument naming the field
+  // The sample's sizes: size_distribution_yaml when given, else uniform by number in
+  // [d_min, d_max] (std::invalid_argument naming sample.size_distribution when it does not parse).
+  SizeDistribution size_distribution() const;
+  // The sample's sphere count: sample.particles, or (0) the count that fills the cell at the
+  // configured porosity with spheres of psd's mean volume.
+  std::size_t sample_spheres(const SizeDistribution& psd) const;
   bool bonded() const { return contact.bond == "parallel_bond"; }
 };
 
