@@ -112,6 +112,11 @@ TEST(YamlSection, NumberTextSpellsInfinitiesAsYamlDoes) {
   EXPECT_EQ(number_text(-std::numeric_limits<double>::infinity()), "-.inf");
   EXPECT_EQ(number_text(std::numeric_limits<double>::quiet_NaN()), ".nan");
   EXPECT_EQ(number_text(0.1, 3), "0.1");
+  EXPECT_EQ(number_text(0.03), "0.03");     // the shortest text that reads back exactly
+  EXPECT_EQ(number_text(1e-5), "1.0e-05");  // an exponent with a point: a float to YAML 1.1 too
+  EXPECT_EQ(number_text(2e11), "2.0e+11");
+  EXPECT_EQ(number_text(4.5e7), "4.5e+07");
+  EXPECT_EQ(std::stod(number_text(1.0 / 3.0)), 1.0 / 3.0);
   EXPECT_EQ(std::stod(number_text(0.1 + 0.2)), 0.1 + 0.2);
 }
 

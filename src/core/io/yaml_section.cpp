@@ -88,7 +88,12 @@ std::string number_text(double v, int digits) {
   if (digits <= 0) {
     char b[40];
     const auto r = std::to_chars(b, b + sizeof b, v);
-    return std::string(b, r.ptr);
+    std::string t(b, r.ptr);
+    // YAML 1.1 readers (PyYAML, which the plotting scripts use) take a number with an exponent
+    // for a float only when it has a point: 1e-05 -> 1.0e-05
+    const auto e = t.find('e');
+    if (e != std::string::npos && t.find('.') == std::string::npos) t.insert(e, ".0");
+    return t;
   }
   std::ostringstream s;
   s.precision(digits);

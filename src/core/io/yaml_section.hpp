@@ -47,8 +47,9 @@ class YamlSection {
 };
 
 // A number as text: by default the shortest text that reads back as the same double (0.03, not
-// 0.029999999999999999); digits > 0: that many significant digits (messages). Infinities and
-// NaN as YAML spells them (.inf, -.inf, .nan).
+// 0.029999999999999999; an exponent always with a point, 1.0e-05, so that YAML 1.1 readers take
+// it for a float); digits > 0: that many significant digits (messages). Infinities and NaN as
+// YAML spells them (.inf, -.inf, .nan).
 std::string number_text(double v, int digits = 0);
 
 // root[a][b]...[z] = value for the dotted path "a.b...z" (a command line's --set), creating the
