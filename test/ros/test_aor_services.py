@@ -157,6 +157,9 @@ class TestAorServices(unittest.TestCase):
         self.assertAlmostEqual(doc["calibration"]["gravity_m_s2"], 1.62)
         self.assertIsNotNone(self.c.wait("calibration", lambda m: m.material_yaml == material, 5),
                              "result not on /calibration/result")
+        # the last progress message may arrive after the service returned (another topic)
+        self.assertIsNotNone(self.c.wait("progress", lambda m: m.task == "calibrate" and m.phase.startswith("done"), 5),
+                             "no 'done' progress message for the calibration")
         phases = set()
         with self.c.lock:
             for p in self.c.progress:
