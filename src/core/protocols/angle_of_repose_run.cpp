@@ -36,20 +36,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-std::string trim(const std::string& s) {
-  const auto a = s.find_first_not_of(" \t\r\n");
-  if (a == std::string::npos) return {};
-  const auto b = s.find_last_not_of(" \t\r\n");
-  return s.substr(a, b - a + 1);
-}
-
-// The end of a child process's stderr, trimmed, for a warning.
-std::string last_lines(const std::string& s, std::size_t max_chars) {
-  std::string t = trim(s);
-  if (t.size() > max_chars) t = "..." + t.substr(t.size() - max_chars);
-  return t;
-}
-
 enum class Phase { Settle, Discharge, Rest, Done };
 const char* phase_name(Phase p) {
   switch (p) {
@@ -546,7 +532,7 @@ class Runner {
     job.env = {"MPLBACKEND=Agg"};
     const ProcessOutcome o = run_process(job, 120);
     if (!o.success())
-      res_.warnings.push_back("section.png not written (" + o.describe() + "): " + last_lines(o.stderr_tail, 300));
+      res_.warnings.push_back("section.png not written (" + o.describe() + "): " + o.stderr_end(300));
   }
 
   const AorConfig& c_;

@@ -195,6 +195,14 @@ void record_status(int status, ProcessOutcome& o) {
 
 }  // namespace
 
+std::string ProcessOutcome::stderr_end(std::size_t max_chars) const {
+  const auto a = stderr_tail.find_first_not_of(" \t\r\n");
+  if (a == std::string::npos) return {};
+  std::string t = stderr_tail.substr(a, stderr_tail.find_last_not_of(" \t\r\n") - a + 1);
+  if (t.size() > max_chars) t = "..." + t.substr(t.size() - max_chars);
+  return t;
+}
+
 std::string ProcessOutcome::describe() const {
   if (!started) return "not started: " + error;
   std::string s;

@@ -30,6 +30,8 @@ struct ProcessOutcome {
   double wall_time = 0;     // s from start to exit
   bool success() const { return started && signal == 0 && exit_code == 0; }
   std::string describe() const;  // "exit code 2", "killed by signal 9 (Killed)", "not started: ..."
+  // The end of stderr_tail, blanks trimmed, at most max_chars (a cut is marked "..."): for messages.
+  std::string stderr_end(std::size_t max_chars) const;
 };
 
 struct ProcessBatchOptions {

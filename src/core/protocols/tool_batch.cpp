@@ -43,12 +43,7 @@ std::string describe_failure(std::size_t run, const std::string& tool_name, cons
                              const std::string& read_error) {
   std::string why = "run " + std::to_string(run) + ": " + tool_name + " " + o.describe();
   if (!read_error.empty()) why += ": " + read_error;
-  // the last lines of its stderr, trimmed
-  std::string t = o.stderr_tail;
-  const auto a = t.find_first_not_of(" \t\r\n");
-  t = a == std::string::npos ? std::string() : t.substr(a, t.find_last_not_of(" \t\r\n") - a + 1);
-  constexpr std::size_t kMax = 1500;
-  if (t.size() > kMax) t = "..." + t.substr(t.size() - kMax);
+  const std::string t = o.stderr_end(1500);
   if (!t.empty()) why += "\nstderr: " + t;
   return why;
 }
