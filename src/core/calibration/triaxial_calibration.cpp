@@ -84,10 +84,7 @@ std::string run_name(std::size_t point, const std::string& rec) {
 
 double psd_d50(const TriaxialConfig& c) {
   try {
-    if (!c.size_distribution_yaml.empty())
-      return SizeDistribution::from_yaml(YAML::Load(c.size_distribution_yaml), "sample.size_distribution").d50();
-    if (c.d_min == c.d_max) return c.d_min;
-    return SizeDistribution::uniform(c.d_min, c.d_max, SizeBasis::Number).d50();
+    return c.size_distribution().d50();
   } catch (const std::exception&) {
     return 0.5 * (c.d_min + c.d_max);
   }

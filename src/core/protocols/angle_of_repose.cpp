@@ -236,13 +236,7 @@ AorConfig AorConfig::from_yaml(const YAML::Node& n, const std::string& file) {
 
 SizeDistribution AorConfig::size_distribution() const {
   if (size_distribution_yaml.empty()) return SizeDistribution::monodisperse(d50);
-  YAML::Node n;
-  try {
-    n = YAML::Load(size_distribution_yaml);
-  } catch (const YAML::Exception& e) {
-    bad("particles.size_distribution", std::string("not valid YAML: ") + e.what());
-  }
-  return SizeDistribution::from_yaml(n, "particles.size_distribution");
+  return SizeDistribution::from_yaml_text(size_distribution_yaml, "particles.size_distribution");
 }
 
 std::string AorConfig::shape_path() const { return resolve_path(shape); }

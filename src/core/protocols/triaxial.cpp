@@ -305,13 +305,7 @@ SizeDistribution TriaxialConfig::size_distribution() const {
     if (d_min == d_max) return SizeDistribution::monodisperse(d_min);
     return SizeDistribution::uniform(d_min, d_max, SizeBasis::Number);
   }
-  YAML::Node n;
-  try {
-    n = YAML::Load(size_distribution_yaml);
-  } catch (const YAML::Exception& e) {
-    bad("sample.size_distribution", std::string("not valid YAML: ") + e.what());
-  }
-  return SizeDistribution::from_yaml(n, "sample.size_distribution");
+  return SizeDistribution::from_yaml_text(size_distribution_yaml, "sample.size_distribution");
 }
 
 std::size_t TriaxialConfig::sample_spheres(const SizeDistribution& psd) const {

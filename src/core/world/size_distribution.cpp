@@ -224,6 +224,16 @@ SizeDistribution SizeDistribution::sieve(const std::vector<double>& d, const std
 }
 
 // ------------------------------------------------------------------------------- yaml
+SizeDistribution SizeDistribution::from_yaml_text(const std::string& text, const std::string& where) {
+  YAML::Node n;
+  try {
+    n = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw std::invalid_argument(where + ": not valid YAML: " + e.what());
+  }
+  return from_yaml(n, where);
+}
+
 SizeDistribution SizeDistribution::from_yaml(const YAML::Node& n, const std::string& where) {
   if (!n || !n.IsMap()) throw std::invalid_argument(where + ": must be a map with a 'type'");
   const std::string type = n["type"] ? n["type"].as<std::string>() : "";

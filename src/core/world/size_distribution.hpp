@@ -48,6 +48,9 @@ class SizeDistribution {
   static SizeDistribution sieve(const std::vector<double>& d, const std::vector<double>& passing,
                                 SizeBasis basis = SizeBasis::Mass, bool log_interpolation = true);
   static SizeDistribution from_yaml(const YAML::Node& node, const std::string& where = "size_distribution");
+  // from_yaml of a YAML text (a configuration keeps its size distribution as text); text that
+  // does not parse is "<where>: not valid YAML: ...".
+  static SizeDistribution from_yaml_text(const std::string& text, const std::string& where);
 
   Kind kind() const { return kind_; }
   SizeBasis basis() const { return basis_; }  // as declared
