@@ -38,8 +38,8 @@ on_cpu() {  # THREADS CMD...: runs CMD, pinned when BENCH_CPU is set and THREADS
   shift
   if [ -n "$BENCH_CPU" ] && [ "$t" = 1 ]; then taskset -c "$BENCH_CPU" "$@"; else "$@"; fi
 }
-if [ -n "$BENCH_CPU" ]; then
-  command -v taskset >/dev/null || { echo "BENCH_CPU needs taskset (util-linux)" >&2; exit 2; }
-  [[ "$BENCH_CPU" =~ ^[0-9]+$ ]] && ((BENCH_CPU < $(nproc))) ||
-    { echo "BENCH_CPU='$BENCH_CPU': not a CPU number below $(nproc)" >&2; exit 2; }
-fi
+require_cpu() {  # NAME VALUE: exits 2 unless VALUE is a CPU number of this machine and taskset exists
+  command -v taskset >/dev/null || { echo "$1 needs taskset (util-linux)" >&2; exit 2; }
+  [[ "$2" =~ ^[0-9]+$ ]] && (($2 < $(nproc))) || { echo "$1: '$2' is not a CPU number below $(nproc)" >&2; exit 2; }
+}
+[ -z "$BENCH_CPU" ] || require_cpu BENCH_CPU "$BENCH_CPU"

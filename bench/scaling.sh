@@ -15,10 +15,7 @@ source "$here/common.sh"
 ensure_bench_binary
 res=$BENCH_WORK/scaling_$(date +%Y%m%d_%H%M%S).txt
 CPUS=${BENCH_CPUS:-${BENCH_CPU:--}}
-for c in $CPUS; do
-  [ "$c" = - ] || { [[ "$c" =~ ^[0-9]+$ ]] && ((c < $(nproc))); } ||
-    { echo "BENCH_CPUS: '$c' is not a CPU number below $(nproc)" >&2; exit 2; }
-done
+for c in $CPUS; do [ "$c" = - ] || require_cpu BENCH_CPUS "$c"; done
 echo "# scaling.sh $R \"$NS\" \"$TS\" on $(hostname) $(date -Is), $(nproc) cores; one-thread runs on CPU(s) $CPUS" | tee "$res"
 for N in $NS; do "$BENCH_BIN" --n "$N" --prepare --work "$BENCH_WORK" >"$BENCH_WORK/prep_regolith_N$N.log" 2>&1; done
 for ((k = 0; k < R; k++)); do  # repeats outermost: noise spreads over all cases alike
