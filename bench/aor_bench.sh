@@ -47,7 +47,7 @@ done
 tool=""
 for cand in "${REGOLITH_BIN_DIR:+$REGOLITH_BIN_DIR/regolith_aor}" \
             ${build:+"$build/devel/lib/regolith/regolith_aor" "$build/bin/regolith_aor"} \
-            /work/build_aor/devel/lib/regolith/regolith_aor "$here/build/devel/lib/regolith/regolith_aor"; do
+            "$here/build/devel/lib/regolith/regolith_aor"; do
   if [ -n "$cand" ] && [ -x "$cand" ]; then tool="$cand"; break; fi
 done
 if [ -z "$tool" ]; then

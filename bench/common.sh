@@ -5,7 +5,6 @@ export BENCH_WORK=${BENCH_WORK:-/tmp/regolith-bench}
 mkdir -p "$BENCH_WORK"
 BUILD_DIR=${BUILD_DIR:-$BENCH_WORK/build}
 LIGGGHTS_RUN=${LIGGGHTS_RUN:-$bench_root/../shared/bench/liggghts/run.sh}
-[ -x "$LIGGGHTS_RUN" ] || LIGGGHTS_RUN=/work/shared/bench/liggghts/run.sh
 
 find_bench_binary() {
   for b in "$BUILD_DIR/devel/lib/regolith/regolith_bench" "$BUILD_DIR/bin/regolith_bench"; do

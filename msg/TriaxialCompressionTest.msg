@@ -1,6 +1,6 @@
 # One drained triaxial compression test at one confining stress (an element of
 # regolith/TriaxialCompressionResult.tests). SI units; compression positive, volumetric strain positive in
-# contraction (shared/recordings/FORMAT.md); q = sigma_axial - sigma_lateral.
+# contraction (data/recordings/FORMAT.md); q = sigma_axial - sigma_lateral.
 bool ok                               # false: the test failed, error says why (scalars then NaN)
 string error
 float64 confining_stress_pa           # sigma3, held by the lateral servo

@@ -12,7 +12,7 @@ Writes into DIR:
   failure_<test>.png    the mid-section (|y| < d) at the end of the test: spheres coloured by their
                         rotation during shear, and by the local shear strain (least-squares
                         displacement gradient over the neighbours within 1.6 d)
-Sign conventions as shared/recordings/FORMAT.md: compression positive, volumetric strain positive in
+Sign conventions as data/recordings/FORMAT.md: compression positive, volumetric strain positive in
 contraction.
 """
 import csv

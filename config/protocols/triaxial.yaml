@@ -8,17 +8,17 @@
 # radius expansion to the target porosity -> radius servo to the confining stress with the
 # preparation friction -> wall servo (plates + cylinder radius) with the test friction -> shearing
 # by the top plate at a constant axial strain rate, lateral stress servo-controlled.
-# Sign conventions (shared/recordings/FORMAT.md): compression positive, volumetric strain positive
+# Sign conventions (data/recordings/FORMAT.md): compression positive, volumetric strain positive
 # in contraction.
 #
-# Calibration against shared/recordings/qhe-triaxial (measured peak q 40.1 / 101.6 / 188.2 kPa at
+# Calibration against data/recordings/qhe-triaxial (measured peak q 40.1 / 101.6 / 188.2 kPa at
 # 6.25 / 12.5 / 25 kPa; least-squares Mohr-Coulomb of those three: phi = 52.66 deg, c = -0.54 kPa),
 # calibration::calibrate_triaxial through the tool (2026-12-17; full 140 x 70 mm sample, 2513
 # spheres; the recordings' gravity 9.81 and porosity 0.38 applied; 3 x 3 factorial x 3 recordings =
 # 27 runs + 3 confirmations, 8 min wall on 2 busy cores):
 #   regolith_triaxial --set contact.rolling=epsd2 --set youngs_modulus=3.7188e8 \
 #     --set confinement.lateral=pressure_membrane --set confinement.axial_measurement=top \
-#     --set max_axial_strain=0.06 --calibrate --recordings shared/recordings/qhe-triaxial \
+#     --set max_axial_strain=0.06 --calibrate --recordings data/recordings/qhe-triaxial \
 #     --param friction=0.5:1.0 --param rolling_friction=0.5:1.0 --levels 3 --processes 2 \
 #     --out DIR --material DIR/qhe_triaxial_material.yaml
 # -> friction = 0.708, rolling_friction = 0.925 (epsd2); confirmed peak q 44.1 / 91.6 / 192.8 kPa

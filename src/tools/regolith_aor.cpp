@@ -19,7 +19,7 @@
 // --calibrate name=lo:hi (repeatable): an AoR calibration campaign (calibration/aor_calibration.hpp)
 //   over these parameters: --design factorial|morris|lhs (default factorial), --levels L, --runs R,
 //   --model auto|linear|quadratic|stepwise, a target from --recordings SET (a recording set, e.g.
-//   shared/recordings/fjs1-aor; its gravity and method are applied) or --target-angle A
+//   data/recordings/fjs1-aor; its gravity and method are applied) or --target-angle A
 //   [--target-std S], --keep-method (the config's method wins over the recording's, e.g. seed
 //   000's lifted funnel for a recording that says "funnel"), --confirm-runs K (re-runs at the answer, default 1; 0 = none), --processes P;
 //   writes runs.csv, material.yaml, calibrated_aor.yaml and the runs under --out DIR.

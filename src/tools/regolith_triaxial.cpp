@@ -15,7 +15,7 @@
 //   (confinement.lateral=pressure_membrane, shear.max_axial_strain=0.05).
 // --confining: confining stresses in Pa, one test each (default: the recording set's, with
 //   --recordings, else the config's). --sweep: one more parameter, every value at every stress.
-// --recordings SET: a recording-set folder or manifest (shared/recordings/FORMAT.md); its triaxial
+// --recordings SET: a recording-set folder or manifest (data/recordings/FORMAT.md); its triaxial
 //   recordings give the confining stresses and the measured values of comparison.csv.
 // --out DIR: per test a folder (config.yaml, curve.csv, particles.csv, result.yaml), and
 //   summary.csv, mohr.csv, comparison.csv and the plots (scripts/plot_triaxial.py) at the top.

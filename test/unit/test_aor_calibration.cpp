@@ -317,17 +317,17 @@ TEST(AorCalibration, RecordingSetGivesTargetAndGravity) {
   for (const auto& w : k.warnings) warned = warned || w.find("differs") != std::string::npos;
   EXPECT_TRUE(warned);
 
-  // The shared FJS-1 set: 40.9 +- 1.17 deg at 1 g, funnel.
-  const fs::path shared = fs::path(REGOLITH_SOURCE_DIR).parent_path() / "shared" / "recordings" / "fjs1-aor";
-  if (fs::exists(shared / "manifest.yaml")) {
-    AorCalibrationOptions f = seed000_options();
-    f.recording_set = shared.string();
-    const AorTarget t = resolve_aor_target(f);
-    EXPECT_DOUBLE_EQ(t.target.value, 40.9);
-    EXPECT_DOUBLE_EQ(t.target.std, 1.17);
-    EXPECT_DOUBLE_EQ(t.base.gravity, 9.81);
-    EXPECT_EQ(t.base.method, "funnel");
-  }
+  // The shipped FJS-1 set (relative to the package root, the tests' working directory; a missing
+  // set fails): 40.9 +- 1.17 deg at 1 g, funnel, the numbers of seed 000 section 2.2.
+  const fs::path shipped = fs::path("data") / "recordings" / "fjs1-aor";
+  ASSERT_TRUE(fs::exists(shipped / "manifest.yaml")) << "missing " << shipped.string() << "/manifest.yaml";
+  AorCalibrationOptions f = seed000_options();
+  f.recording_set = shipped.string();
+  const AorTarget t = resolve_aor_target(f);
+  EXPECT_DOUBLE_EQ(t.target.value, 40.9);
+  EXPECT_DOUBLE_EQ(t.target.std, 1.17);
+  EXPECT_DOUBLE_EQ(t.base.gravity, 9.81);
+  EXPECT_EQ(t.base.method, "funnel");
 }
 
 TEST(AorCalibration, BadOptionsAreNamedAndNothingRuns) {

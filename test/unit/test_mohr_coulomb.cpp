@@ -69,7 +69,7 @@ TEST(MohrCoulomb, ExactRecoveryFromSyntheticPeaks) {
 }
 
 TEST(MohrCoulomb, QhePeaksOfSeed002) {
-  // Experimental peaks of Table 2 (shared/recordings/qhe-triaxial/manifest.yaml).
+  // Experimental peaks of Table 2 (data/recordings/qhe-triaxial/manifest.yaml).
   const std::vector<double> s3{6250, 12500, 25000}, q{40100, 101600, 188200};
   const MohrCoulombFit f = fit_mohr_coulomb(s3, q);
   const MohrCoulombFit z = fit_mohr_coulomb_cohesionless(s3, q);
@@ -96,9 +96,10 @@ TEST(MohrCoulomb, QhePeaksOfSeed002) {
   EXPECT_NEAR(f.circles[0].radius_pa, 20050.0, 1e-9);
 }
 
-TEST(MohrCoulomb, QheFromTheSharedRecordingSet) {
-  const std::string set = std::string(REGOLITH_SOURCE_DIR) + "/../shared/recordings/qhe-triaxial";
-  if (!std::filesystem::exists(set + "/manifest.yaml")) GTEST_SKIP() << "no shared/recordings beside this checkout";
+TEST(MohrCoulomb, QheFromTheShippedRecordingSet) {
+  // Relative to the package root, the tests' working directory; a missing set fails.
+  const std::string set = "data/recordings/qhe-triaxial";
+  ASSERT_TRUE(std::filesystem::exists(set + "/manifest.yaml")) << "missing " << set << "/manifest.yaml";
   const regolith::RecordingSet rs = regolith::load_recording_set(set);
   std::vector<double> s3, q;
   for (const regolith::Recording* r : rs.of_test(regolith::RecordingTest::Triaxial)) {

@@ -1,4 +1,4 @@
-// Recording-set reader (shared/recordings/FORMAT.md).
+// Recording-set reader (data/recordings/FORMAT.md).
 #include "io/recordings.hpp"
 
 #include <gtest/gtest.h>
@@ -15,7 +15,9 @@ using regolith::RecordingSet;
 using regolith::RecordingTest;
 
 const std::string kSrc = REGOLITH_SOURCE_DIR;
-const std::string kShared = kSrc + "/../shared/recordings";
+// The recording sets shipped with the package, relative to the package root (the tests' working
+// directory). A missing set is a failure, never a skip.
+const std::string kShipped = "data/recordings";
 const std::string kData = kSrc + "/test/data/recordings";
 
 bool has_warning(const RecordingSet& s, const std::string& needle) {
@@ -41,10 +43,10 @@ TEST(Recordings, TestTypeNames) {
             (std::vector<std::string>{"radius_m", "height_m"}));
 }
 
-TEST(Recordings, SharedQheTriaxialSet) {
-  if (!std::filesystem::exists(kShared + "/qhe-triaxial/manifest.yaml"))
-    GTEST_SKIP() << "no shared/recordings beside this checkout";
-  const RecordingSet s = load_recording_set(kShared + "/qhe-triaxial");
+TEST(Recordings, ShippedQheTriaxialSet) {
+  ASSERT_TRUE(std::filesystem::exists(kShipped + "/qhe-triaxial/manifest.yaml"))
+      << "missing " << kShipped << "/qhe-triaxial/manifest.yaml (run from the package root)";
+  const RecordingSet s = load_recording_set(kShipped + "/qhe-triaxial");
   EXPECT_EQ(s.material, "QH-E lunar soil simulant");
   EXPECT_NE(s.source.find("Table 2"), std::string::npos);
   EXPECT_TRUE(s.warnings.empty()) << all_warnings(s);
@@ -75,11 +77,11 @@ TEST(Recordings, SharedQheTriaxialSet) {
   EXPECT_THROW(s.recordings[0].condition("axial_strain_rate_1_s"), std::out_of_range);
 }
 
-TEST(Recordings, SharedFjs1AngleOfReposeSet) {
-  if (!std::filesystem::exists(kShared + "/fjs1-aor/manifest.yaml"))
-    GTEST_SKIP() << "no shared/recordings beside this checkout";
+TEST(Recordings, ShippedFjs1AngleOfReposeSet) {
+  ASSERT_TRUE(std::filesystem::exists(kShipped + "/fjs1-aor/manifest.yaml"))
+      << "missing " << kShipped << "/fjs1-aor/manifest.yaml (run from the package root)";
   // By manifest path this time.
-  const RecordingSet s = load_recording_set(kShared + "/fjs1-aor/manifest.yaml");
+  const RecordingSet s = load_recording_set(kShipped + "/fjs1-aor/manifest.yaml");
   EXPECT_NE(s.material.find("FJS-1"), std::string::npos);
   EXPECT_TRUE(s.warnings.empty()) << all_warnings(s);
   ASSERT_EQ(s.recordings.size(), 1u);
@@ -92,6 +94,20 @@ TEST(Recordings, SharedFjs1AngleOfReposeSet) {
   EXPECT_DOUBLE_EQ(r.measured_value("angle_of_repose_deg"), 40.9);
   EXPECT_DOUBLE_EQ(r.uncertainty_of("angle_of_repose_deg"), 1.17);
   EXPECT_FALSE(r.has_measured("angle_of_repose_deg_std"));
+}
+
+TEST(Recordings, EveryShippedSetLoadsWithoutWarnings) {
+  // The sets the angle-of-repose and triaxial calibrations use. apollo-lm (plate sinkage, direct
+  // shear) is shipped too; its test types belong to the terramechanics reader and its tests.
+  EXPECT_TRUE(std::filesystem::exists(kShipped + "/apollo-lm/manifest.yaml"));
+  for (const char* name : {"fjs1-aor", "qhe-triaxial"}) {
+    const std::string dir = kShipped + "/" + name;
+    ASSERT_TRUE(std::filesystem::exists(dir + "/manifest.yaml")) << "missing " << dir << "/manifest.yaml";
+    const RecordingSet s = load_recording_set(dir);
+    EXPECT_FALSE(s.recordings.empty()) << dir;
+    EXPECT_TRUE(s.warnings.empty()) << dir << ": " << all_warnings(s);
+  }
+  EXPECT_TRUE(std::filesystem::exists(kShipped + "/FORMAT.md"));
 }
 
 TEST(Recordings, ValidSetWithSeriesBagAndUnknownKeys) {

@@ -59,7 +59,7 @@ struct AorCalibrationOptions {
   // ---- target: the recording set wins when given
   double target_angle_deg = std::numeric_limits<double>::quiet_NaN();
   double target_std_deg = std::numeric_limits<double>::quiet_NaN();
-  std::string recording_set;   // folder or manifest.yaml (shared/recordings/FORMAT.md)
+  std::string recording_set;   // folder or manifest.yaml (data/recordings/FORMAT.md)
   std::string recording_id;    // which angle_of_repose recording (empty = the first one)
   // gravity_m_s2 of the recording is always applied; with this on, also method and the optional
   // geometry conditions (particle_diameter_m, funnel_outlet_diameter_m, funnel_height_m,

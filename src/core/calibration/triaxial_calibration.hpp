@@ -1,7 +1,7 @@
 #pragma once
 // Triaxial calibration campaign (issue 4): named TriaxialConfig parameters calibrated so that the
 // simulated peak deviatoric stresses reproduce the triaxial recordings of a recording set
-// (shared/recordings/FORMAT.md), e.g. qhe-triaxial (seed 002 Table 2).
+// (data/recordings/FORMAT.md), e.g. qhe-triaxial (seed 002 Table 2).
 //
 //   recordings  every triaxial recording of the set with a measured peak_deviatoric_stress_pa is
 //               one target; its conditions (confining_stress_pa, gravity_m_s2, porosity,

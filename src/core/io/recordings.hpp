@@ -1,5 +1,5 @@
 // Recording sets: measured data of one material under several conditions
-// (shared/recordings/FORMAT.md). A set is a folder with a manifest.yaml and optional CSV series and
+// (data/recordings/FORMAT.md). A set is a folder with a manifest.yaml and optional CSV series and
 // rosbags beside it. ROS-free: bags and topics are kept as strings, not opened.
 #pragma once
 
