@@ -1,5 +1,6 @@
 # A driven body's boundary in the DEM (AttachBodies.srv), in the body's own frame with the
-# reference point at its origin. A wheel's axle is the body frame's y axis (URDF wheel links turned
+# reference point at its origin. (Message names stay apart from the core's structs: both live in
+# namespace regolith::.) A wheel's axle is the body frame's y axis (URDF wheel links turned
 # so by the wheel node).
 string name                       # e.g. the URDF link
 string type                       # "cylinder" | "grouser_cylinder" | "mesh"
