@@ -11,7 +11,7 @@
 #include <random>
 
 #include "contact/contact_model.hpp"
-#include "contact/parallel_bond.hpp"
+#include "world/parallel_bond.hpp"
 #include "world/world.hpp"
 
 using namespace regolith;

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "world/types.hpp"
+#include "base/types.hpp"
 
 namespace regolith {
 namespace {

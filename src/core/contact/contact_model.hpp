@@ -19,7 +19,7 @@ enum class DampingModel { None, Restitution, Seed001 };
 enum class TangentialModel { None, MindlinDeresiewicz, LinearCoulomb, MindlinHistory };
 enum class RollingModel { None, LinearSpringLimit, Epsd2 };
 enum class AdhesionModel { None, Jkr, DistanceFraction, WeightFraction };
-enum class BondModel { None, ParallelBond };  // bonds act through a force hook (contact/parallel_bond.hpp)
+enum class BondModel { None, ParallelBond };  // bonds act through a force hook (world/parallel_bond.hpp)
 
 struct SubModelInfo {
   Slot slot;

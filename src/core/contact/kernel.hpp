@@ -10,7 +10,7 @@
 #endif
 
 #include "contact/contact_model.hpp"
-#include "world/types.hpp"
+#include "base/types.hpp"
 
 namespace regolith {
 

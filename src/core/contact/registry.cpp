@@ -51,7 +51,7 @@ const std::vector<SubModelInfo>& sub_model_registry() {
       // ids, by the ParallelBondModel force hook (the contact kernel itself adds nothing).
       {Slot::Bond, "parallel_bond", int(BondModel::ParallelBond), {}, 0, nullptr,
        "PFC linear parallel bond: k_n, k_s per area, R = lambda min(R_A, R_B), breaks at sigma_c or "
-       "tau_c = c - sigma tan(phi) (seed 002 eqs. 1-6); contact/parallel_bond.hpp"},
+       "tau_c = c - sigma tan(phi) (seed 002 eqs. 1-6); world/parallel_bond.hpp"},
   };
   return table;
 }

@@ -11,7 +11,7 @@
 #include <stdexcept>
 
 #include "contact/contact_model.hpp"
-#include "world/types.hpp"
+#include "base/types.hpp"
 
 namespace regolith {
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "world/types.hpp"
+#include "base/types.hpp"
 
 namespace regolith {
 

@@ -9,7 +9,7 @@
 #include <memory>
 #include <vector>
 
-#include "world/particles.hpp"
+#include "base/particles.hpp"
 
 namespace regolith {
 

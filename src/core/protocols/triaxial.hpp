@@ -33,7 +33,7 @@
 #include <vector>
 
 #include "contact/contact_model.hpp"
-#include "contact/parallel_bond.hpp"
+#include "world/parallel_bond.hpp"
 #include "material/material.hpp"
 #include "world/size_distribution.hpp"
 

@@ -1,7 +1,7 @@
 #pragma once
 // Hook for particles that move as rigid groups (multi-sphere clumps). The world integrates free
 // spheres itself and hands members (Particles::body >= 0) to this interface.
-#include "world/particles.hpp"
+#include "base/particles.hpp"
 
 namespace regolith {
 

@@ -1,6 +1,6 @@
 #pragma once
 // Extra forces evaluated by the World every step, beside the contact model: parallel bonds
-// (contact/parallel_bond.hpp), membranes, pressure boundaries, external loads.
+// (world/parallel_bond.hpp), membranes, pressure boundaries, external loads.
 //
 // World::step() is velocity Verlet: first half kick and drift, pair and wall forces, then the
 // hooks (in the order they were added), then the second half kick. When a hook runs, positions

@@ -21,7 +21,7 @@
 #include <string>
 #include <vector>
 
-#include "world/particles.hpp"
+#include "base/particles.hpp"
 #include "world/size_distribution.hpp"
 
 namespace YAML {

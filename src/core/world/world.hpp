@@ -16,7 +16,7 @@
 #include "neighbor/neighbor_list.hpp"
 #include "world/body_dynamics.hpp"
 #include "world/force_hook.hpp"
-#include "world/particles.hpp"
+#include "base/particles.hpp"
 
 namespace regolith {
 

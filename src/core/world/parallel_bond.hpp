@@ -31,7 +31,7 @@
 #include <vector>
 
 #include "world/force_hook.hpp"
-#include "world/types.hpp"
+#include "base/types.hpp"
 
 namespace YAML {
 class Node;

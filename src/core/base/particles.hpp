@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "world/types.hpp"
+#include "base/types.hpp"
 
 namespace regolith {
 

@@ -1,5 +1,5 @@
 // The linear parallel bond (seed 002 eqs. 1-6) as a force hook; see parallel_bond.hpp.
-#include "contact/parallel_bond.hpp"
+#include "world/parallel_bond.hpp"
 
 #include <yaml-cpp/yaml.h>
 
