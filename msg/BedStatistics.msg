@@ -12,6 +12,13 @@ float64 porosity                  # 1 - grain volume / bin volume below the mean
 float64 bulk_density_kg_m3        # grain mass / the same volume
 float64 surface_mean_m            # mean of the height map
 float64 surface_std_m             # standard deviation of the height map
+float64 surface_min_m             # extremes of the height map
+float64 surface_max_m
+float64 core_porosity             # of the core 2 d50 clear of walls, floor and mean surface
+float64 grain_volume_m3           # solid below the mean surface
+float64 time_step_s               # the bed's DEM step
+uint32 inserted                   # grains rained in (inserted - particles were levelled off)
 float64 preparation_wall_s        # wall-clock time of the preparation
 float64 preparation_simulated_s   # simulated time the preparation took
 float64 simulated_time_s          # the bed world's clock now
+string[] warnings                 # e.g. settling or compaction stopped at its max_time

@@ -3,11 +3,12 @@
 # namespace regolith::.) A wheel's axle is the body frame's y axis (URDF wheel links turned
 # so by the wheel node).
 string name                       # e.g. the URDF link
-string type                       # "cylinder" | "grouser_cylinder" | "mesh"
-float64 radius_m                  # cylinder, grouser_cylinder: rim radius (grousers stand on it)
+string type                       # "cylinder" | "mesh"
+float64 radius_m                  # cylinder: rim radius (grousers stand on it); mesh: largest
+                                  # distance from the axle
 float64 width_m                   # along the axle
-uint32 grousers                   # grouser_cylinder: count around the rim
-float64 grouser_height_m
-float64 grouser_thickness_m
-string mesh_file                  # mesh: STL / OBJ path (read by the terrain node)
-float64 mesh_scale                # mesh: scale of its coordinates (0 = 1)
+uint32 grousers                   # cylinder: plates across the tread, evenly spaced (0 = smooth)
+float64 grouser_height_m          # above the rim
+float64 grouser_thickness_m       # along the tread
+string mesh_file                  # mesh: STL / OBJ path, resolved (read by the terrain node)
+geometry_msgs/Vector3 mesh_scale  # mesh: per-axis scale of its coordinates
