@@ -213,7 +213,7 @@ INSTANTIATE_TEST_SUITE_P(
                 "negative diameter"},
         BadCase{"negative_std.yaml", "negative_std.yaml", 7, "measured.angle_of_repose_deg_std",
                 "negative standard deviation"},
-        BadCase{"unknown_test.yaml", "unknown_test.yaml", 5, "test", "unknown test type 'direct_shear'"},
+        BadCase{"unknown_test.yaml", "unknown_test.yaml", 5, "test", "unknown test type 'ring_shear'"},
         BadCase{"duplicate_id.yaml", "duplicate_id.yaml", 8, "id", "duplicate id 'triax-a' (first at line 4)"},
         BadCase{"duplicate_key.yaml", "duplicate_key.yaml", 9, "conditions.confining_stress_pa",
                 "duplicate key (first at line 7)"},

@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <set>
 #include <sstream>
 #include <utility>
@@ -22,12 +23,15 @@ const char* to_string(RecordingTest t) {
     case RecordingTest::AngleOfRepose: return "angle_of_repose";
     case RecordingTest::Triaxial: return "triaxial";
     case RecordingTest::SingleWheel: return "single_wheel";
+    case RecordingTest::PlateSinkage: return "plate_sinkage";
+    case RecordingTest::DirectShear: return "direct_shear";
   }
   return "unknown";
 }
 
 bool parse_recording_test(const std::string& name, RecordingTest& out) {
-  for (RecordingTest t : {RecordingTest::AngleOfRepose, RecordingTest::Triaxial, RecordingTest::SingleWheel}) {
+  for (RecordingTest t : {RecordingTest::AngleOfRepose, RecordingTest::Triaxial, RecordingTest::SingleWheel,
+                          RecordingTest::PlateSinkage, RecordingTest::DirectShear}) {
     if (name == to_string(t)) {
       out = t;
       return true;
@@ -47,6 +51,8 @@ const std::vector<Names>& required_table() {
       {"gravity_m_s2"},
       {"confining_stress_pa", "gravity_m_s2"},
       {"gravity_m_s2", "normal_load_n", "slip", "wheel_radius_m", "wheel_width_m"},
+      {"gravity_m_s2", "plate_shape", "plate_width_m"},
+      {"normal_stress_pa", "gravity_m_s2"},
   };
   return t;
 }
@@ -59,12 +65,17 @@ const std::vector<Names>& known_conditions_table() {
        "axial_strain_rate_1_s"},
       {"gravity_m_s2", "normal_load_n", "slip", "wheel_radius_m", "wheel_width_m", "grouser_count",
        "grouser_height_m", "angular_velocity_rad_s"},
+      {"gravity_m_s2", "plate_shape", "plate_width_m", "plate_length_m", "penetration_rate_m_s",
+       "bulk_density_kg_m3", "relative_density", "soil", "start_depth_m", "bin_width_m", "bin_length_m",
+       "bed_depth_m"},
+      {"normal_stress_pa", "gravity_m_s2", "box_diameter_m", "box_side_m", "sample_height_m", "bulk_density_kg_m3",
+       "relative_density", "shear_rate_m_s", "soil"},
   };
   return t;
 }
 
 const std::vector<Names>& text_conditions_table() {
-  static const std::vector<Names> t{{"method"}, {}, {}};
+  static const std::vector<Names> t{{"method"}, {}, {}, {"plate_shape", "soil"}, {"soil"}};
   return t;
 }
 
@@ -73,6 +84,8 @@ const std::vector<Names>& measured_table() {
       {"angle_of_repose_deg"},
       {"peak_deviatoric_stress_pa", "axial_strain_at_peak", "residual_deviatoric_stress_pa"},
       {"sinkage_m", "drawbar_pull_n", "driving_torque_nm"},
+      {"peak_load_n", "sinkage_at_peak_m"},  // and pressure_at_sinkage_<s>_m_pa (known_observable)
+      {"peak_shear_stress_pa", "residual_shear_stress_pa"},
   };
   return t;
 }
@@ -82,13 +95,27 @@ const std::vector<Names>& series_table() {
       {"radius_m", "height_m"},
       {"axial_strain", "deviatoric_stress_pa", "volumetric_strain"},
       {"time_s", "sinkage_m", "slip", "drawbar_pull_n", "driving_torque_nm"},
+      {"sinkage_m", "pressure_pa"},
+      {"shear_displacement_m", "shear_stress_pa", "normal_displacement_m"},
   };
   return t;
 }
 
 const Names kMethods{"funnel", "cylinder_lift"};
+const Names kPlateShapes{"circle", "square", "rectangle"};
 
 bool contains(const Names& v, const std::string& s) { return std::find(v.begin(), v.end(), s) != v.end(); }
+
+bool ends_with(const std::string& s, const std::string& suffix);
+
+// A measured name the test knows: its table, or (plate_sinkage) pressure_at_sinkage_<s>_m_pa.
+bool known_observable(std::size_t test, const std::string& name) {
+  static const std::string kPrefix = "pressure_at_sinkage_", kSuffix = "_m_pa";
+  if (test == static_cast<std::size_t>(RecordingTest::PlateSinkage) && name.size() > kPrefix.size() + kSuffix.size() &&
+      name.compare(0, kPrefix.size(), kPrefix) == 0 && ends_with(name, kSuffix))
+    return true;
+  return contains(measured_table()[test], name);
+}
 
 std::string join(const Names& v) {
   std::string s;
@@ -238,7 +265,8 @@ Recording parse_recording(const Ctx& c, const YAML::Node& item, std::size_t inde
   r.test_name = scalar_string(c, *test, "test");
   if (!parse_recording_test(r.test_name, r.test))
     fail(c, value_line(*test), "test",
-         "unknown test type '" + r.test_name + "' in " + rec + " (angle_of_repose | triaxial | single_wheel)");
+         "unknown test type '" + r.test_name + "' in " + rec +
+             " (angle_of_repose | triaxial | single_wheel | plate_sinkage | direct_shear)");
   const std::size_t t = idx(r.test);
 
   // conditions
@@ -252,6 +280,8 @@ Recording parse_recording(const Ctx& c, const YAML::Node& item, std::size_t inde
       const std::string v = scalar_string(c, e, key);
       if (e.key == "method" && !contains(kMethods, v))
         warn(c, value_line(e), rec + ": method '" + v + "' is not one of funnel, cylinder_lift (kept)");
+      if (e.key == "plate_shape" && !contains(kPlateShapes, v))
+        warn(c, value_line(e), rec + ": plate_shape '" + v + "' is not one of circle, square, rectangle (kept)");
       r.text_conditions[e.key] = v;
       continue;
     }
@@ -268,7 +298,7 @@ Recording parse_recording(const Ctx& c, const YAML::Node& item, std::size_t inde
     }
   }
   for (const std::string& req : required_table()[t])
-    if (!r.conditions.count(req))
+    if (!r.conditions.count(req) && !r.text_conditions.count(req))
       fail(c, cond_line, "conditions." + req,
            "missing required condition '" + req + "' for a " + r.test_name + " test in " + rec);
 
@@ -283,7 +313,7 @@ Recording parse_recording(const Ctx& c, const YAML::Node& item, std::size_t inde
         continue;
       }
       r.measured[e.key] = v;
-      if (!contains(measured_table()[t], e.key))
+      if (!known_observable(t, e.key))
         warn(c, e.line, rec + ": unknown observable '" + e.key + "' for a " + r.test_name + " test (kept)");
     }
     for (const auto& u : r.uncertainty)
@@ -299,7 +329,7 @@ Recording parse_recording(const Ctx& c, const YAML::Node& item, std::size_t inde
     if (!fs::is_regular_file(p))
       fail(c, value_line(*ser), "series", "series file '" + r.series_file + "' of " + rec + " not found at " + p.string());
     try {
-      r.series = load_series_csv(p.string(), series_table()[t]);
+      r.series = load_series_csv(p.string(), series_table()[t], series_allows_empty_cells(r.test));
     } catch (const RecordingError& e) {  // say which manifest entry pointed at the CSV
       throw RecordingError(e.file(), e.line(), e.key(),
                            e.detail() + " (series of " + rec + ", " + c.file + ":" + std::to_string(value_line(*ser)) +
@@ -316,7 +346,7 @@ Recording parse_recording(const Ctx& c, const YAML::Node& item, std::size_t inde
   if (const Entry* top = find(es, "topics")) {
     for (const Entry& e : entries(c, top->value, "topics", value_line(*top), "topics.")) {
       r.topics[e.key] = scalar_string(c, e, "topics." + e.key);
-      if (!contains(measured_table()[t], e.key) && !contains(series_table()[t], e.key))
+      if (!known_observable(t, e.key) && !contains(series_table()[t], e.key))
         warn(c, e.line, rec + ": topic for unknown observable '" + e.key + "' (kept)");
     }
     if (r.bag.empty()) warn(c, value_line(*top), rec + ": topics given without a bag");
@@ -398,7 +428,14 @@ std::vector<const Recording*> RecordingSet::of_test(RecordingTest t) const {
 
 // ------------------------------------------------------------------------------------------ CSV
 
+bool series_allows_empty_cells(RecordingTest t) { return t == RecordingTest::DirectShear; }
+
 RecordingSeries load_series_csv(const std::string& path, const std::vector<std::string>& expected) {
+  return load_series_csv(path, expected, false);
+}
+
+RecordingSeries load_series_csv(const std::string& path, const std::vector<std::string>& expected,
+                                bool allow_empty_cells) {
   std::ifstream in(path);
   if (!in) throw RecordingError(path, 0, "series", "cannot open series CSV");
   const auto split = [](const std::string& line) {
@@ -444,6 +481,10 @@ RecordingSeries load_series_csv(const std::string& path, const std::vector<std::
                                std::to_string(s.columns.size()));
     for (std::size_t i = 0; i < cells.size(); ++i) {
       double v = 0.0;
+      if (allow_empty_cells && cells[i].empty()) {
+        s.data[i].push_back(std::numeric_limits<double>::quiet_NaN());
+        continue;
+      }
       if (!parse_double(cells[i], v))
         throw RecordingError(path, n, s.columns[i], "non-numeric cell '" + cells[i] + "'");
       s.data[i].push_back(v);

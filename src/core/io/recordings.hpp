@@ -12,9 +12,9 @@
 
 namespace regolith {
 
-enum class RecordingTest { AngleOfRepose, Triaxial, SingleWheel };
+enum class RecordingTest { AngleOfRepose, Triaxial, SingleWheel, PlateSinkage, DirectShear };
 
-/// "angle_of_repose", "triaxial", "single_wheel".
+/// "angle_of_repose", "triaxial", "single_wheel", "plate_sinkage", "direct_shear".
 const char* to_string(RecordingTest t);
 /// Parses the manifest spelling; false for an unknown test type.
 bool parse_recording_test(const std::string& name, RecordingTest& out);
@@ -107,5 +107,11 @@ RecordingSet load_recording_set(const std::string& folder_or_manifest);
 /// Read a CSV series whose header must hold exactly `expected_columns` (in any order, no duplicates).
 /// Blank lines are skipped; CRLF is accepted. Throws RecordingError(csv file, line, column, ...).
 RecordingSeries load_series_csv(const std::string& path, const std::vector<std::string>& expected_columns);
+/// The same; with allow_empty_cells an empty cell reads as NaN (FORMAT.md's direct_shear series
+/// leave a cell empty where that quantity was not read at that displacement).
+RecordingSeries load_series_csv(const std::string& path, const std::vector<std::string>& expected_columns,
+                                bool allow_empty_cells);
+/// Whether the test's series may hold empty cells (direct_shear).
+bool series_allows_empty_cells(RecordingTest t);
 
 }  // namespace regolith

@@ -2,6 +2,6 @@ material: test
 source: fixture
 recordings:
   - id: shear-1
-    test: direct_shear
+    test: ring_shear
     conditions: {gravity_m_s2: 9.81}
     measured: {peak_shear_stress_pa: 12000}
