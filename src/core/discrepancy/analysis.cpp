@@ -1,0 +1,354 @@
+// The mismatch analysis pipeline for triaxial sets (see analysis.hpp and doc/mismatch.md).
+#include "discrepancy/analysis.hpp"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include "calibration/aor_calibration.hpp"
+#include "calibration/design.hpp"
+#include "calibration/regression.hpp"
+#include "calibration/response_model.hpp"
+#include "io/yaml_section.hpp"
+
+namespace regolith::discrepancy {
+namespace {
+
+using calibration::ParameterRange;
+using calibration::ParameterSpace;
+using calibration::ResponseModel;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+using Clock = std::chrono::steady_clock;
+
+struct Item {          // one compared number: recording j, observable o
+  std::size_t j = 0;
+  const ObservableInfo* o = nullptr;
+  double meas = 0;     // compared units (log for stresses)
+  double s_meas = 0;   // compared units
+  double sigma = 0;    // combined
+};
+
+struct Run {
+  std::size_t j = 0;
+  Eigen::VectorXd x;   // free parameters
+  const Candidate* cand = nullptr;
+  double p = 0;
+  std::uint64_t seed = 0;
+  bool ok = false;
+  std::string error;
+  std::map<std::string, double> obs;
+  AnalysisResult::Curve curve;
+};
+
+double compared(const ObservableInfo& o, double v) {
+  if (!std::isfinite(v)) return kNaN;
+  if (o.log_scale) return v > 0 ? std::log(v) : kNaN;
+  return v;
+}
+double observable_units(const ObservableInfo& o, double v) { return o.log_scale ? std::exp(v) : v; }
+
+class Pipeline {
+ public:
+  explicit Pipeline(const AnalysisOptions& o) : o_(o) {}
+  AnalysisResult run();
+
+ private:
+  void say(const std::string& s) const {
+    if (o_.progress) o_.progress(s);
+  }
+  void load();
+  std::vector<std::size_t> execute(std::vector<Run> batch, const std::string& phase);
+  // models per item over space from the runs in `use`; x of a run = free (+ p when with_p)
+  std::vector<ResponseModel> fit_models(const std::vector<std::size_t>& use, const ParameterSpace& space, bool with_p,
+                                        std::vector<bool>& have) const;
+  struct Fit {
+    Eigen::VectorXd point;
+    double chi2 = 0;
+    std::vector<double> z;          // (meas - pred) / sigma per item (NaN: no model)
+    Eigen::VectorXd lo, hi;
+  };
+  Fit solve(const std::vector<ResponseModel>& models, const std::vector<bool>& have, std::size_t leave_out_j,
+            bool leave_out) const;
+  // LOCO: per item its held-out z
+  std::vector<double> heldout(const std::vector<ResponseModel>& models, const std::vector<bool>& have) const;
+  std::vector<ResidualRow> residual_rows(const std::vector<std::size_t>& runs) const;
+  void locate();
+  void screen_and_select();
+
+  const AnalysisOptions& o_;
+  AnalysisResult res_;
+  std::vector<TriaxialTarget> targets_;
+  std::vector<Item> items_;
+  std::vector<ParameterRange> free_;
+  std::vector<Run> runs_;
+  std::vector<std::uint64_t> design_seeds_, all_seeds_;
+  std::map<std::string, double> scatter_;  // observable -> sim std (compared units)
+  Eigen::VectorXd theta0_;                 // baseline answer
+  std::vector<ResponseModel> base_models_;
+  std::vector<bool> base_have_;
+  std::vector<std::size_t> base_runs_, resim_runs_;
+  std::vector<double> r0_;                 // surrogate residuals at theta0 (z)
+  int inverse_dof_ = 0;
+};
+
+void Pipeline::load() {
+  const RecordingSet set = load_recording_set(o_.recording_set);
+  res_.manifest = set.manifest_path;
+  TriaxialConfig base = o_.base;
+  if (!o_.baseline_material.empty()) {
+    calibration::MaterialFile mf;
+    try {
+      mf = calibration::read_material_yaml(o_.baseline_material);
+    } catch (const std::exception& e) {
+      throw std::invalid_argument("baseline material: " + std::string(e.what()));
+    }
+    base.material = mf.material;
+    base.contact = mf.contact;
+    base.particle_particle = mf.particle_particle;
+    base.platen = mf.particle_wall;
+    base.membrane = mf.particle_wall;
+    try {
+      base.validate();
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument("baseline material " + o_.baseline_material + ": the triaxial protocol rejects it: " + e.what());
+    }
+    res_.material = o_.baseline_material;
+  }
+  targets_ = resolve_targets(set, base, o_.targets, &res_.notes);
+  for (const TriaxialTarget& t : targets_) {
+    res_.recording_ids.push_back(t.id);
+    res_.confining_stresses.push_back(t.conditions.at("confining_stress_pa"));
+    for (const std::string& a : t.approximations) res_.approximations.push_back(t.id + ": " + a);
+    res_.measured_curves.push_back({t.curve_strain, t.curve_q, t.curve_ev});
+  }
+  free_ = o_.free.empty() ? std::vector<ParameterRange>{{"friction", 0.1, 1.0}} : o_.free;
+  for (const ParameterRange& p : free_) res_.free_names.push_back(p.name);
+  for (std::size_t j = 0; j < targets_.size(); ++j)
+    for (const ObservableInfo& info : triaxial_observables()) {
+      auto it = targets_[j].measured.find(info.name);
+      if (it == targets_[j].measured.end()) continue;
+      Item item;
+      item.j = j;
+      item.o = &info;
+      item.meas = compared(info, it->second);
+      if (!std::isfinite(item.meas)) continue;
+      const double s = targets_[j].measured_std.at(info.name);
+      item.s_meas = info.log_scale ? s / std::fabs(it->second) : s;
+      // provisional simulation scatter until the re-runs say (5 % / 0.002)
+      const double prov = info.log_scale ? 0.05 : 0.002;
+      item.sigma = std::sqrt(item.s_meas * item.s_meas + prov * prov);
+      items_.push_back(item);
+      res_.item_recording.push_back(targets_[j].id);
+      res_.item_observable.push_back(info.name);
+    }
+  for (int s = 0; s < o_.design_seeds; ++s) design_seeds_.push_back(o_.seed + std::uint64_t(s));
+  all_seeds_ = design_seeds_;
+  for (int s = 0; s < o_.noise_seeds; ++s) all_seeds_.push_back(o_.seed + std::uint64_t(o_.design_seeds + s));
+}
+
+std::vector<std::size_t> Pipeline::execute(std::vector<Run> batch, const std::string& phase) {
+  const auto t0 = Clock::now();
+  std::vector<TriaxialConfig> configs;
+  std::vector<std::size_t> idx, valid;
+  for (Run& r : batch) {
+    TriaxialConfig c = targets_[r.j].config;
+    try {
+      for (std::size_t i = 0; i < free_.size(); ++i) c.set_parameter(free_[i].name, r.x[Eigen::Index(i)]);
+      if (r.cand) r.cand->apply_triaxial(c, r.p);
+      c.seed = r.seed;
+      c.threads = 1;
+      c.output_dir.clear();
+      c.validate();
+      configs.push_back(c);
+      valid.push_back(runs_.size());
+    } catch (const std::exception& e) {
+      r.error = e.what();
+    }
+    idx.push_back(runs_.size());
+    runs_.push_back(std::move(r));
+  }
+  say(phase + ": " + std::to_string(configs.size()) + " simulations");
+  const calibration::TriaxialBatchRunner runner =
+      o_.runner ? o_.runner : threaded_triaxial_runner(o_.max_processes);
+  const std::vector<TriaxialResult> out = configs.empty() ? std::vector<TriaxialResult>{} : runner(configs, {});
+  for (std::size_t k = 0; k < valid.size() && k < out.size(); ++k) {
+    Run& r = runs_[valid[k]];
+    r.ok = out[k].ok;
+    r.error = out[k].error;
+    if (r.ok) {
+      r.obs = simulated_observables(out[k]);
+      for (const TriaxialPoint& p : out[k].curve) {
+        r.curve.strain.push_back(p.axial_strain);
+        r.curve.q.push_back(p.deviatoric_stress);
+        r.curve.ev.push_back(p.volumetric_strain);
+      }
+    }
+  }
+  std::size_t failed = 0;
+  for (std::size_t i : idx)
+    if (!runs_[i].ok) {
+      ++failed;
+      if (failed <= 3) res_.notes.push_back(phase + ": a run failed: " + runs_[i].error.substr(0, 300));
+    }
+  res_.failed_runs += failed;
+  res_.runs += idx.size();
+  res_.timings.push_back({phase, std::chrono::duration<double>(Clock::now() - t0).count(), idx.size()});
+  return idx;
+}
+
+std::vector<ResponseModel> Pipeline::fit_models(const std::vector<std::size_t>& use, const ParameterSpace& space,
+                                                bool with_p, std::vector<bool>& have) const {
+  const std::size_t k = space.size();
+  std::vector<ResponseModel> models(items_.size());
+  have.assign(items_.size(), false);
+  for (std::size_t it = 0; it < items_.size(); ++it) {
+    std::vector<Eigen::VectorXd> xs;
+    std::vector<double> ys;
+    for (std::size_t r : use) {
+      const Run& run = runs_[r];
+      if (!run.ok || run.j != items_[it].j) continue;
+      auto f = run.obs.find(items_[it].o->name);
+      if (f == run.obs.end()) continue;
+      const double y = compared(*items_[it].o, f->second);
+      if (!std::isfinite(y)) continue;
+      Eigen::VectorXd x = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(k));
+      for (std::size_t i = 0; i < free_.size(); ++i) x[Eigen::Index(i)] = run.x[Eigen::Index(i)];
+      if (with_p) x[Eigen::Index(k - 1)] = run.p;
+      xs.push_back(x);
+      ys.push_back(y);
+    }
+    const std::size_t n = xs.size();
+    std::vector<calibration::Term> terms{calibration::Term::intercept()};
+    const std::size_t quad = 1 + 2 * k + k * (k - 1) / 2;
+    if (n > quad) {
+      for (const auto& t : calibration::candidate_terms(int(k), true, true, true)) terms.push_back(t);
+    } else if (n > k + 1) {
+      for (std::size_t i = 0; i < k; ++i) terms.push_back(calibration::Term::linear(int(i)));
+    } else {
+      continue;
+    }
+    Eigen::MatrixXd X = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(k));
+    Eigen::VectorXd Y = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(n));
+    for (std::size_t r = 0; r < n; ++r) {
+      X.row(Eigen::Index(r)) = xs[r].transpose();
+      Y[Eigen::Index(r)] = ys[r];
+    }
+    try {
+      models[it] = calibration::fit_response_model(space, X, Y, terms, calibration::Coding::Symmetric, items_[it].o->name);
+      have[it] = true;
+    } catch (const std::invalid_argument&) {
+      // collinear (e.g. a level that failed everywhere): try the linear model
+      try {
+        std::vector<calibration::Term> lin{calibration::Term::intercept()};
+        for (std::size_t i = 0; i < k; ++i) lin.push_back(calibration::Term::linear(int(i)));
+        if (n > k + 1) {
+          models[it] = calibration::fit_response_model(space, X, Y, lin, calibration::Coding::Symmetric, items_[it].o->name);
+          have[it] = true;
+        }
+      } catch (const std::invalid_argument&) {
+      }
+    }
+  }
+  return models;
+}
+
+Pipeline::Fit Pipeline::solve(const std::vector<ResponseModel>& models, const std::vector<bool>& have, std::size_t leave_j,
+                              bool leave_out) const {
+  std::vector<ResponseModel> ms;
+  std::vector<calibration::Target> ts;
+  for (std::size_t it = 0; it < items_.size(); ++it) {
+    if (!have[it] || (leave_out && items_[it].j == leave_j)) continue;
+    ms.push_back(models[it]);
+    ts.push_back({items_[it].meas, items_[it].sigma});
+  }
+  Fit f;
+  f.z.assign(items_.size(), kNaN);
+  if (ms.empty()) throw std::runtime_error("no response model could be fitted (too many failed runs)");
+  const calibration::InverseResult inv = calibration::solve_inverse(ms, ts, o_.inverse);
+  f.point = inv.point;
+  f.lo = inv.lower;
+  f.hi = inv.upper;
+  f.chi2 = 0;
+  for (std::size_t it = 0; it < items_.size(); ++it) {
+    if (!have[it]) continue;
+    f.z[it] = (items_[it].meas - models[it].predict(f.point)) / items_[it].sigma;
+    if (!(leave_out && items_[it].j == leave_j)) f.chi2 += f.z[it] * f.z[it];
+  }
+  return f;
+}
+
+std::vector<double> Pipeline::heldout(const std::vector<ResponseModel>& models, const std::vector<bool>& have) const {
+  std::vector<double> z(items_.size(), kNaN);
+  for (std::size_t j = 0; j < targets_.size(); ++j) {
+    const Fit f = solve(models, have, j, true);
+    for (std::size_t it = 0; it < items_.size(); ++it)
+      if (items_[it].j == j) z[it] = f.z[it];
+  }
+  return z;
+}
+
+double rms(const std::vector<double>& z) {
+  double s = 0;
+  int n = 0;
+  for (double v : z)
+    if (std::isfinite(v)) {
+      s += v * v;
+      ++n;
+    }
+  return n ? std::sqrt(s / n) : kNaN;
+}
+double sum_sq(const std::vector<double>& z) {
+  double s = 0;
+  for (double v : z)
+    if (std::isfinite(v)) s += v * v;
+  return s;
+}
+
+std::vector<ResidualRow> Pipeline::residual_rows(const std::vector<std::size_t>& runs) const {
+  std::vector<ResidualRow> rows;
+  for (const Item& item : items_) {
+    double s = 0;
+    int n = 0;
+    for (std::size_t r : runs) {
+      const Run& run = runs_[r];
+      if (!run.ok || run.j != item.j) continue;
+      auto f = run.obs.find(item.o->name);
+      if (f == run.obs.end()) continue;
+      const double y = compared(*item.o, f->second);
+      if (!std::isfinite(y)) continue;
+      s += y;
+      ++n;
+    }
+    ResidualRow row;
+    row.recording = targets_[item.j].id;
+    row.observable = item.o->name;
+    row.part = item.o->part;
+    row.condition = targets_[item.j].conditions.at("confining_stress_pa");
+    row.measured = observable_units(*item.o, item.meas);
+    if (!n) {
+      row.simulated = row.z = row.sigma = kNaN;
+    } else {
+      const double mean = s / n;
+      const double ss = scatter_.count(item.o->name) ? scatter_.at(item.o->name) : 0.0;
+      row.sigma = std::sqrt(item.s_meas * item.s_meas + ss * ss * (1 + 1.0 / n));
+      row.simulated = observable_units(*item.o, mean);
+      row.z = (item.meas - mean) / row.sigma;
+    }
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+}  // namespace
+
+// The rest of the pipeline (locate, screen, select, refit) is in analysis_select.cpp; both files
+// share the Pipeline class through this translation unit's include of it.
+}  // namespace regolith::discrepancy
+
+#include "discrepancy/analysis_select.inc"

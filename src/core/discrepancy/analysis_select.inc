@@ -1,0 +1,546 @@
+// Part of analysis.cpp (included at its end, same translation unit): the pipeline's run, the
+// locate step, screening and selection, and the refit.
+
+namespace regolith::discrepancy {
+namespace {
+
+std::string pct(double x) {
+  std::ostringstream s;
+  s.setf(std::ios::fixed);
+  s.precision(std::fabs(x) < 0.1 ? 1 : 0);
+  s << 100 * std::fabs(x);
+  return s.str() + " %";
+}
+std::string fixed(double x, int d) {
+  std::ostringstream s;
+  s.setf(std::ios::fixed);
+  s.precision(d);
+  s << x;
+  return s.str();
+}
+std::string pretty(const std::string& observable) {
+  std::string s = observable;
+  for (const char* suf : {"_pa", "_1_s"})
+    if (s.size() > std::string(suf).size() && s.compare(s.size() - std::string(suf).size(), std::string::npos, suf) == 0)
+      s.resize(s.size() - std::string(suf).size());
+  std::replace(s.begin(), s.end(), '_', ' ');
+  return s;
+}
+std::string stress_text(double pa) { return number_text(pa / 1e3, 3) + " kPa"; }
+
+void Pipeline::locate() {
+  // trends of z per observable over the condition variables that vary
+  const std::vector<std::pair<std::string, bool>> vars = {
+      {"confining_stress_pa", true}, {"gravity_m_s2", false}, {"particle_diameter_m", true}, {"porosity", false}};
+  std::ostringstream sentence;
+  int deviating = 0;
+  double chi2 = 0;
+  int n = 0;
+  for (const ResidualRow& r : res_.before)
+    if (std::isfinite(r.z)) {
+      chi2 += r.z * r.z;
+      ++n;
+    }
+  res_.dof = std::max(1, n - int(free_.size()));
+  res_.baseline_p = chi_square_p_value(chi2, res_.dof);
+  for (const ObservableInfo& info : triaxial_observables()) {
+    std::vector<const ResidualRow*> rows;
+    for (const ResidualRow& r : res_.before)
+      if (r.observable == info.name && std::isfinite(r.z)) rows.push_back(&r);
+    if (rows.empty()) continue;
+    Trend best;
+    best.observable = info.name;
+    for (const auto& [var, logv] : vars) {
+      std::vector<double> v, z;
+      for (const ResidualRow* r : rows) {
+        const TriaxialTarget* t = nullptr;
+        for (const TriaxialTarget& tt : targets_)
+          if (tt.id == r->recording) t = &tt;
+        if (!t || !t->conditions.count(var)) break;
+        const double x = t->conditions.at(var);
+        v.push_back(logv ? std::log(std::max(x, 1e-300)) : x);
+        z.push_back(r->z);
+      }
+      if (v.size() != rows.size() || v.size() < 3) continue;
+      const double mv = std::accumulate(v.begin(), v.end(), 0.0) / v.size();
+      const double mz = std::accumulate(z.begin(), z.end(), 0.0) / z.size();
+      double sxy = 0, sxx = 0, syy = 0;
+      for (std::size_t i = 0; i < v.size(); ++i) {
+        sxy += (v[i] - mv) * (z[i] - mz);
+        sxx += (v[i] - mv) * (v[i] - mv);
+        syy += (z[i] - mz) * (z[i] - mz);
+      }
+      if (sxx <= 1e-12 * (1 + mv * mv)) continue;  // this variable does not vary
+      const double corr = syy > 0 ? sxy / std::sqrt(sxx * syy) : 0;
+      if (best.variable.empty() || std::fabs(corr) > std::fabs(best.correlation)) {
+        best.variable = var;
+        best.correlation = corr;
+        best.slope = sxy / sxx;
+        best.log_variable = logv;
+      }
+    }
+    if (!best.variable.empty()) res_.trends.push_back(best);
+    double zmax = 0;
+    const ResidualRow* worst = nullptr;
+    for (const ResidualRow* r : rows)
+      if (std::fabs(r->z) > zmax) {
+        zmax = std::fabs(r->z);
+        worst = r;
+      }
+    if (zmax <= 2 || !worst) continue;
+    ++deviating;
+    // lowest and highest confining stress of this observable
+    const ResidualRow* lo = rows.front();
+    const ResidualRow* hi = rows.front();
+    for (const ResidualRow* r : rows) {
+      if (r->condition < lo->condition) lo = r;
+      if (r->condition > hi->condition) hi = r;
+    }
+    auto at = [&](const ResidualRow* r) {
+      const bool logs = info.log_scale;
+      const double rel = logs ? r->simulated / r->measured - 1 : r->simulated - r->measured;
+      std::string s = (logs ? pct(rel) : number_text(std::fabs(rel), 2)) + (rel < 0 ? " below" : " above") +
+                      " the measurement at " + stress_text(r->condition) + " (z = " + fixed(r->z, 1) + ")";
+      return s;
+    };
+    sentence << "The simulated " << pretty(info.name) << " (" << info.part << ") is " << at(lo);
+    if (hi != lo) sentence << " and " << at(hi);
+    sentence << ".";
+    if (!best.variable.empty() && std::fabs(best.correlation) >= 0.7 && rows.size() >= 3) {
+      // z = meas - sim: z falling with the variable means the simulation's shortfall grows as it falls, ...
+      const bool short_fall = lo->z > 0 || hi->z > 0;
+      const std::string what = short_fall ? "shortfall" : "excess";
+      const bool grows_as_rises = (best.slope > 0) == short_fall;
+      std::string var = pretty(best.variable);
+      sentence << " The " << what << " grows as the " << var << (grows_as_rises ? " rises" : " falls")
+               << " (correlation of z with " << (best.log_variable ? "ln " : "") << var << " "
+               << fixed(best.correlation, 2) << ").";
+    }
+    sentence << " ";
+  }
+  std::ostringstream head;
+  head << "Baseline (" << (res_.material.empty() ? std::string("the base configuration") : res_.material) << ", ";
+  for (std::size_t i = 0; i < free_.size(); ++i)
+    head << (i ? ", " : "") << free_[i].name << " = " << number_text(res_.free_values[i], 3);
+  head << " calibrated): chi-square " << fixed(chi2, 1) << " for " << n << " residuals (" << res_.dof
+       << " degrees of freedom, p = " << number_text(res_.baseline_p, 2) << "). ";
+  if (deviating == 0)
+    head << "Every observable of every recording is within 2 noise units. ";
+  res_.sentence = head.str() + sentence.str();
+  while (!res_.sentence.empty() && res_.sentence.back() == ' ') res_.sentence.pop_back();
+}
+
+AnalysisResult Pipeline::run() {
+  const auto t0 = Clock::now();
+  o_.validate();
+  load();
+  const std::size_t k = free_.size();
+  const ParameterSpace fspace(free_);
+  // ---- baseline design
+  const calibration::Design design = k == 1 ? calibration::full_factorial(fspace, o_.baseline_levels)
+                                            : calibration::latin_hypercube(fspace, int(2 * (1 + 2 * k + k * (k - 1) / 2)), 7);
+  {
+    std::vector<Run> batch;
+    for (Eigen::Index r = 0; r < design.runs(); ++r)
+      for (std::size_t j = 0; j < targets_.size(); ++j)
+        for (std::uint64_t s : design_seeds_) {
+          Run run;
+          run.j = j;
+          run.x = design.points.row(r).transpose();
+          run.seed = s;
+          batch.push_back(run);
+        }
+    base_runs_ = execute(batch, "baseline design");
+  }
+  base_models_ = fit_models(base_runs_, fspace, false, base_have_);
+  Fit f0 = solve(base_models_, base_have_, 0, false);
+  theta0_ = f0.point;
+  say("baseline: " + [&] {
+    std::string s;
+    for (std::size_t i = 0; i < k; ++i) s += (i ? ", " : "") + free_[i].name + " = " + number_text(theta0_[Eigen::Index(i)], 4);
+    return s;
+  }());
+  // ---- noise: the answer re-run at every seed
+  {
+    std::vector<Run> batch;
+    for (std::size_t j = 0; j < targets_.size(); ++j)
+      for (std::uint64_t s : all_seeds_) {
+        Run run;
+        run.j = j;
+        run.x = theta0_;
+        run.seed = s;
+        batch.push_back(run);
+      }
+    resim_runs_ = execute(batch, "noise (baseline at other packing seeds)");
+  }
+  for (const ObservableInfo& info : triaxial_observables()) {
+    double pooled = 0;
+    int dof = 0;
+    for (std::size_t j = 0; j < targets_.size(); ++j) {
+      std::vector<double> v;
+      for (std::size_t r : resim_runs_)
+        if (runs_[r].ok && runs_[r].j == j && runs_[r].obs.count(info.name)) {
+          const double y = compared(info, runs_[r].obs.at(info.name));
+          if (std::isfinite(y)) v.push_back(y);
+        }
+      if (v.size() < 2) continue;
+      const double m = std::accumulate(v.begin(), v.end(), 0.0) / v.size();
+      for (double y : v) pooled += (y - m) * (y - m);
+      dof += int(v.size()) - 1;
+    }
+    if (dof > 0) scatter_[info.name] = std::sqrt(pooled / dof);
+    res_.sim_scatter.push_back(dof > 0 ? scatter_[info.name] : kNaN);
+  }
+  for (Item& item : items_) {
+    const double ss = scatter_.count(item.o->name) ? scatter_.at(item.o->name) : 0.0;
+    item.sigma = std::sqrt(item.s_meas * item.s_meas + ss * ss * (1 + 1.0 / double(design_seeds_.size())));
+  }
+  f0 = solve(base_models_, base_have_, 0, false);
+  res_.free_values.assign(f0.point.data(), f0.point.data() + f0.point.size());
+  res_.free_lo.assign(f0.lo.data(), f0.lo.data() + f0.lo.size());
+  res_.free_hi.assign(f0.hi.data(), f0.hi.data() + f0.hi.size());
+  r0_ = f0.z;
+  res_.baseline_chi2 = f0.chi2;
+  res_.baseline_aic = f0.chi2 + 2.0 * double(k);
+  res_.baseline_heldout_z = heldout(base_models_, base_have_);
+  res_.baseline_heldout_rms = rms(res_.baseline_heldout_z);
+  res_.baseline_heldout_chi2 = sum_sq(res_.baseline_heldout_z);
+  theta0_ = f0.point;
+  // the "before" table: the re-runs (at the provisional answer), all seeds
+  res_.before = residual_rows(resim_runs_);
+  for (std::size_t j = 0; j < targets_.size(); ++j) {
+    AnalysisResult::Curve c;
+    for (std::size_t r : resim_runs_)
+      if (runs_[r].j == j && runs_[r].seed == design_seeds_.front() && runs_[r].ok) c = runs_[r].curve;
+    res_.before_curves.push_back(c);
+  }
+  locate();
+  say("locate: " + res_.sentence);
+  screen_and_select();
+  res_.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  res_.ok = true;
+  return res_;
+}
+
+void Pipeline::screen_and_select() {
+  const std::size_t k = free_.size();
+  const std::size_t m = items_.size();
+  CandidateContext ctx;
+  {
+    const TriaxialConfig& c0 = targets_.front().config;
+    try {
+      ctx.d50 = c0.size_distribution().d50();
+    } catch (const std::exception&) {
+      ctx.d50 = 0.5 * (c0.d_min + c0.d_max);
+    }
+    ctx.min_confining_stress = 1e300;
+    for (const TriaxialTarget& t : targets_) ctx.min_confining_stress = std::min(ctx.min_confining_stress, t.config.confining_stress);
+    ctx.gravity = c0.gravity;
+    ctx.density = c0.material.density;
+  }
+  std::vector<std::string> names = o_.candidates;
+  if (names.empty())
+    for (const Candidate& c : candidate_library()) names.push_back(c.name);
+  // baseline directions (noise units) and residuals at the answer
+  Eigen::MatrixXd J = Eigen::MatrixXd::Zero(Eigen::Index(m), Eigen::Index(k));
+  Eigen::VectorXd r = Eigen::VectorXd::Zero(Eigen::Index(m));
+  for (std::size_t it = 0; it < m; ++it) {
+    if (!base_have_[it] || !std::isfinite(r0_[it])) continue;
+    J.row(Eigen::Index(it)) = base_models_[it].gradient(theta0_).transpose() / items_[it].sigma;
+    r[Eigen::Index(it)] = r0_[it];
+  }
+  // scale J's columns by the free ranges so that the projection is well conditioned
+  for (std::size_t i = 0; i < k; ++i) J.col(Eigen::Index(i)) *= (free_[i].hi - free_[i].lo);
+  auto project = [&](const Eigen::VectorXd& v) -> Eigen::VectorXd {
+    if (k == 0) return v;
+    return v - J * J.colPivHouseholderQr().solve(v);
+  };
+  const Eigen::VectorXd rp = project(r);
+  const bool beyond_noise = res_.baseline_p < o_.alpha;
+  // ---- screening runs: every available candidate at its screening value, design seeds
+  struct Screen { const Candidate* c; double off, value; CandidateRange range; std::vector<std::size_t> runs; };
+  std::vector<Screen> screens;
+  std::vector<Run> batch;
+  for (const std::string& nm : names) {
+    const Candidate* c = find_candidate(nm);
+    CandidateOutcome out;
+    out.name = nm;
+    const std::string why = c->unavailable(targets_.front().config);
+    if (!why.empty()) {
+      out.status = "unavailable";
+      out.why = why;
+      res_.candidates.push_back(out);
+      continue;
+    }
+    Screen s{c, c->off_value(targets_.front().config), 0, c->range(targets_.front().config, ctx), {}};
+    s.value = c->discrete ? 1.0 : s.off + c->screening_fraction * (s.range.hi - s.off);
+    screens.push_back(s);
+  }
+  std::vector<std::size_t> screen_first;
+  for (const Screen& s : screens) {
+    screen_first.push_back(batch.size());
+    for (std::size_t j = 0; j < targets_.size(); ++j)
+      for (std::uint64_t seed : design_seeds_) {
+        Run run;
+        run.j = j;
+        run.x = theta0_;  // the provisional answer: the same point as the re-runs (common seeds)
+        run.x = runs_[resim_runs_.front()].x;
+        run.cand = s.c;
+        run.p = s.value;
+        run.seed = seed;
+        batch.push_back(run);
+      }
+  }
+  const std::vector<std::size_t> sidx = execute(batch, "screening (" + std::to_string(screens.size()) + " candidates)");
+  for (std::size_t a = 0; a < screens.size(); ++a)
+    for (std::size_t b = 0; b < targets_.size() * design_seeds_.size(); ++b) screens[a].runs.push_back(sidx[screen_first[a] + b]);
+  std::vector<CandidateOutcome> screened;
+  for (const Screen& s : screens) {
+    CandidateOutcome out;
+    out.name = s.c->name;
+    out.status = "screened";
+    out.off_value = s.off;
+    out.screening_value = s.value;
+    Eigen::VectorXd sig = Eigen::VectorXd::Zero(Eigen::Index(m));
+    for (std::size_t it = 0; it < m; ++it) {
+      double d = 0;
+      int n = 0;
+      for (std::uint64_t seed : design_seeds_) {
+        const Run* on = nullptr;
+        const Run* off = nullptr;
+        for (std::size_t rr : s.runs)
+          if (runs_[rr].j == items_[it].j && runs_[rr].seed == seed) on = &runs_[rr];
+        for (std::size_t rr : resim_runs_)
+          if (runs_[rr].j == items_[it].j && runs_[rr].seed == seed) off = &runs_[rr];
+        if (!on || !off || !on->ok || !off->ok) continue;
+        const auto a = on->obs.find(items_[it].o->name), b = off->obs.find(items_[it].o->name);
+        if (a == on->obs.end() || b == off->obs.end()) continue;
+        const double ya = compared(*items_[it].o, a->second), yb = compared(*items_[it].o, b->second);
+        if (!std::isfinite(ya) || !std::isfinite(yb)) continue;
+        d += ya - yb;
+        ++n;
+      }
+      if (n) sig[Eigen::Index(it)] = d / n / items_[it].sigma;
+    }
+    out.signature.assign(sig.data(), sig.data() + sig.size());
+    const Eigen::VectorXd sp = project(sig);
+    const double ss = sp.squaredNorm(), rs = rp.dot(sp);
+    out.screening_cosine = ss > 0 && rp.norm() > 0 ? rs / std::sqrt(ss) / rp.norm() : 0;
+    double a = 1;
+    if (!s.c->discrete) {
+      a = ss > 0 ? rs / ss : 0;
+      if (s.c->one_sided) a = std::max(0.0, a);
+      const double amax = (s.range.hi - s.off) / (s.value - s.off);
+      const double amin = s.c->one_sided ? 0.0 : (s.range.lo - s.off) / (s.value - s.off);
+      a = std::clamp(a, std::min(amin, amax), std::max(amin, amax));
+    }
+    out.screening_amplitude = a;
+    out.screening_gain = 2 * a * rs - a * a * ss;
+    screened.push_back(out);
+  }
+  std::sort(screened.begin(), screened.end(),
+            [](const CandidateOutcome& a, const CandidateOutcome& b) { return a.screening_gain > b.screening_gain; });
+  // ---- selection: fit the likely few
+  std::vector<std::size_t> to_fit;
+  for (std::size_t i = 0; i < screened.size(); ++i) {
+    if (!beyond_noise) {
+      screened[i].why = "not fitted: the baseline is within noise";
+      continue;
+    }
+    if (int(to_fit.size()) >= o_.max_fits) {
+      screened[i].why = "not fitted: screening gain " + fixed(screened[i].screening_gain, 1) + " below the " +
+                        std::to_string(o_.max_fits) + " fitted";
+      continue;
+    }
+    if (screened[i].screening_gain < o_.min_aic_gain) {
+      screened[i].why = "not fitted: its signature removes only " + fixed(screened[i].screening_gain, 1) +
+                        " of the chi-square (cosine with the residual pattern " + fixed(screened[i].screening_cosine, 2) + ")";
+      continue;
+    }
+    to_fit.push_back(i);
+  }
+  for (std::size_t i : to_fit) {
+    CandidateOutcome& out = screened[i];
+    const Candidate* c = find_candidate(out.name);
+    const Screen* s = nullptr;
+    for (const Screen& sc : screens)
+      if (sc.c == c) s = &sc;
+    // the fitted interval of p from the screening amplitude (x 2 for curvature), inside the range
+    double p_far = 1, p_lo = 0, p_hi = 1;
+    if (!c->discrete) {
+      const double side = out.screening_amplitude >= 0 ? s->range.hi - s->off : s->range.lo - s->off;
+      double delta = 2 * out.screening_amplitude * (s->value - s->off);
+      const double mag = std::clamp(std::fabs(delta), 0.15 * std::fabs(side), std::fabs(side));
+      delta = side >= 0 ? mag : -mag;
+      p_far = s->off + delta;
+      p_lo = std::min(s->off, p_far);
+      p_hi = std::max(s->off, p_far);
+    }
+    std::vector<Run> fb;
+    const calibration::Design pts = k == 1 ? calibration::full_factorial(ParameterSpace(free_), 3)
+                                           : calibration::latin_hypercube(ParameterSpace(free_), int(2 * k + 2), 11);
+    const std::vector<double> levels = c->discrete ? std::vector<double>{1.0}
+                                                   : std::vector<double>{s->off + 0.5 * (p_far - s->off), p_far};
+    const calibration::Design& where = c->discrete ? calibration::full_factorial(ParameterSpace(free_), o_.baseline_levels) : pts;
+    for (Eigen::Index r0 = 0; r0 < where.runs(); ++r0)
+      for (double p : levels)
+        for (std::size_t j = 0; j < targets_.size(); ++j)
+          for (std::uint64_t seed : design_seeds_) {
+            Run run;
+            run.j = j;
+            run.x = where.points.row(r0).transpose();
+            run.cand = c;
+            run.p = p;
+            run.seed = seed;
+            fb.push_back(run);
+          }
+    const std::vector<std::size_t> fidx = execute(fb, "fit " + c->name);
+    out.runs = fidx.size() + s->runs.size();
+    std::vector<std::size_t> use = fidx;
+    std::vector<ParameterRange> ranges = free_;
+    if (!c->discrete) {
+      for (std::size_t rr : base_runs_) use.push_back(rr);
+      for (std::size_t rr : resim_runs_)
+        if (std::find(design_seeds_.begin(), design_seeds_.end(), runs_[rr].seed) != design_seeds_.end()) use.push_back(rr);
+      if (s->value >= p_lo && s->value <= p_hi)
+        for (std::size_t rr : s->runs) use.push_back(rr);
+      for (std::size_t rr : use)
+        if (!runs_[rr].cand) runs_[rr].p = s->off;
+      ranges.push_back({c->name, p_lo, p_hi});
+    } else {
+      for (std::size_t rr : s->runs) use.push_back(rr);
+    }
+    const ParameterSpace space(ranges);
+    std::vector<bool> have;
+    const std::vector<ResponseModel> models = fit_models(use, space, !c->discrete, have);
+    Fit f;
+    try {
+      f = solve(models, have, 0, false);
+    } catch (const std::exception& e) {
+      out.why = std::string("fit failed: ") + e.what();
+      continue;
+    }
+    out.fitted = true;
+    out.status = "fitted";
+    out.free_values.assign(f.point.data(), f.point.data() + Eigen::Index(k));
+    out.strength = c->discrete ? 1.0 : f.point[Eigen::Index(k)];
+    out.strength_lo = c->discrete ? 1.0 : f.lo[Eigen::Index(k)];
+    out.strength_hi = c->discrete ? 1.0 : f.hi[Eigen::Index(k)];
+    out.chi2 = f.chi2;
+    out.aic = f.chi2 + 2.0 * double(k + 1);
+    out.heldout_z = heldout(models, have);
+    out.heldout_rms = rms(out.heldout_z);
+    out.heldout_chi2 = sum_sq(out.heldout_z);
+    say("fit " + c->name + ": " + c->describe(out.strength) + ", chi-square " + fixed(out.chi2, 1) + ", AIC " +
+        fixed(out.aic, 1) + " (baseline " + fixed(res_.baseline_aic, 1) + "), held-out rms z " + fixed(out.heldout_rms, 2) +
+        " (baseline " + fixed(res_.baseline_heldout_rms, 2) + ")");
+  }
+  // ---- the verdict
+  int best = -1;
+  for (std::size_t i = 0; i < screened.size(); ++i) {
+    const CandidateOutcome& c = screened[i];
+    if (!c.fitted) continue;
+    const double gain = res_.baseline_aic - c.aic;
+    if (gain < o_.min_aic_gain || !(c.heldout_chi2 < res_.baseline_heldout_chi2)) continue;
+    if (best < 0 || c.heldout_chi2 < screened[std::size_t(best)].heldout_chi2) best = int(i);
+  }
+  for (std::size_t i = 0; i < screened.size(); ++i) {
+    CandidateOutcome& c = screened[i];
+    if (!c.fitted || int(i) == best) continue;
+    const double gain = res_.baseline_aic - c.aic;
+    if (gain < o_.min_aic_gain)
+      c.why = "AIC gain " + fixed(gain, 1) + " over the baseline is below " + fixed(o_.min_aic_gain, 1);
+    else if (!(c.heldout_chi2 < res_.baseline_heldout_chi2))
+      c.why = "does not predict held-out conditions better than the baseline (held-out chi-square " + fixed(c.heldout_chi2, 1) +
+              " vs " + fixed(res_.baseline_heldout_chi2, 1) + ")";
+    else
+      c.why = "held-out chi-square " + fixed(c.heldout_chi2, 1) + " vs the winner's " +
+              fixed(screened[std::size_t(best)].heldout_chi2, 1);
+  }
+  if (!beyond_noise) {
+    res_.verdict = "nothing_missing";
+    res_.conclusion = "Nothing is missing: the baseline reproduces every recording within the combined noise (chi-square " +
+                      fixed(res_.baseline_chi2 > 0 ? sum_sq([&] { std::vector<double> z; for (auto& r : res_.before) z.push_back(r.z); return z; }()) : 0, 1) +
+                      ", p = " + number_text(res_.baseline_p, 2) + " >= " + number_text(o_.alpha, 2) + ").";
+  } else if (best < 0) {
+    res_.verdict = "unexplained";
+    res_.conclusion = "The baseline deviates beyond noise (p = " + number_text(res_.baseline_p, 2) +
+                      "), but no candidate of the library explains it: none gains " + fixed(o_.min_aic_gain, 1) +
+                      " in AIC and predicts held-out conditions better.";
+  }
+  // ranking: winner, fitted by held-out chi-square, screened by gain, unavailable
+  std::vector<CandidateOutcome> ranked;
+  if (best >= 0) {
+    screened[std::size_t(best)].status = "winner";
+    ranked.push_back(screened[std::size_t(best)]);
+  }
+  std::vector<CandidateOutcome> fitted, rest;
+  for (std::size_t i = 0; i < screened.size(); ++i) {
+    if (int(i) == best) continue;
+    (screened[i].fitted ? fitted : rest).push_back(screened[i]);
+  }
+  std::sort(fitted.begin(), fitted.end(),
+            [](const CandidateOutcome& a, const CandidateOutcome& b) { return a.heldout_chi2 < b.heldout_chi2; });
+  for (auto& c : fitted) ranked.push_back(c);
+  for (auto& c : rest) ranked.push_back(c);
+  for (auto& c : res_.candidates) ranked.push_back(c);  // the unavailable ones
+  res_.candidates = ranked;
+  // ---- the winner re-simulated at every recording, every seed
+  std::vector<std::size_t> after_runs;
+  if (best >= 0) {
+    const CandidateOutcome& w = res_.candidates.front();
+    const Candidate* c = find_candidate(w.name);
+    res_.winner = w.name;
+    res_.verdict = w.name;
+    res_.strength = w.strength;
+    res_.winner_free_values = w.free_values;
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(k));
+    for (std::size_t i = 0; i < k; ++i) x[Eigen::Index(i)] = w.free_values[i];
+    std::vector<Run> batch2;
+    for (std::size_t j = 0; j < targets_.size(); ++j)
+      for (std::uint64_t seed : all_seeds_) {
+        Run run;
+        run.j = j;
+        run.x = x;
+        run.cand = c;
+        run.p = w.strength;
+        run.seed = seed;
+        batch2.push_back(run);
+      }
+    after_runs = execute(batch2, "refit " + c->name + " re-simulated");
+    res_.after = residual_rows(after_runs);
+    TriaxialConfig wc = targets_.front().config;
+    for (std::size_t i = 0; i < k; ++i) wc.set_parameter(free_[i].name, w.free_values[i]);
+    c->apply_triaxial(wc, w.strength);
+    res_.winner_config = wc;
+    for (std::size_t j = 0; j < targets_.size(); ++j) {
+      AnalysisResult::Curve cv;
+      for (std::size_t rr : after_runs)
+        if (runs_[rr].j == j && runs_[rr].seed == design_seeds_.front() && runs_[rr].ok) cv = runs_[rr].curve;
+      res_.after_curves.push_back(cv);
+    }
+    std::vector<double> z;
+    for (const ResidualRow& row : res_.after) z.push_back(row.z);
+    res_.after_chi2 = sum_sq(z);
+    res_.after_heldout_rms = w.heldout_rms;
+    std::string fv;
+    for (std::size_t i = 0; i < k; ++i) fv += ", " + free_[i].name + " " + number_text(w.free_values[i], 3);
+    std::string second;
+    if (res_.candidates.size() > 1 && res_.candidates[1].fitted)
+      second = "; next " + res_.candidates[1].name + " (held-out chi-square " + fixed(res_.candidates[1].heldout_chi2, 1) + ")";
+    res_.conclusion = "Missing: " + c->physics + ". With " + c->describe(w.strength) + fv + " the held-out rms residual falls from " +
+                      fixed(res_.baseline_heldout_rms, 2) + " to " + fixed(w.heldout_rms, 2) + " noise units (x " +
+                      fixed(res_.baseline_heldout_rms / std::max(w.heldout_rms, 1e-9), 1) + "), AIC by " +
+                      fixed(res_.baseline_aic - w.aic, 1) + second + ".";
+  }
+  say("verdict: " + res_.conclusion);
+}
+
+}  // namespace
+
+AnalysisResult analyse_triaxial(const AnalysisOptions& options) {
+  Pipeline p(options);
+  return p.run();
+}
+
+}  // namespace regolith::discrepancy

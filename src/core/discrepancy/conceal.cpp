@@ -1,0 +1,117 @@
+// Concealed-data generator (see conceal.hpp).
+#include "discrepancy/conceal.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+#include <stdexcept>
+
+#include "discrepancy/analysis.hpp"
+#include "discrepancy/candidates.hpp"
+#include "io/atomic_file.hpp"
+#include "io/yaml_section.hpp"
+
+namespace regolith::discrepancy {
+namespace fs = std::filesystem;
+namespace {
+
+// Portable normal deviates (splitmix64 + Box-Muller): the same noise on every standard library.
+struct Normal {
+  std::uint64_t s;
+  double uniform() {
+    std::uint64_t z = (s += 0x9e3779b97f4a7c15ULL);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    z ^= z >> 31;
+    return (double(z >> 11) + 0.5) / 9007199254740992.0;
+  }
+  double operator()() {
+    const double u1 = uniform(), u2 = uniform();
+    return std::sqrt(-2 * std::log(u1)) * std::cos(6.283185307179586 * u2);
+  }
+};
+
+std::string n(double v) { return number_text(v); }
+
+}  // namespace
+
+ConcealResult generate_concealed_triaxial(const ConcealOptions& o) {
+  if (o.folder.empty()) throw std::invalid_argument("folder: empty");
+  if (o.confining_stresses.size() < 4)
+    throw std::invalid_argument("confining_stresses: " + std::to_string(o.confining_stresses.size()) +
+                                " given; a concealed triaxial set needs at least 4");
+  if (!(o.relative_noise >= 0) || !(o.strain_noise >= 0)) throw std::invalid_argument("noise: must be >= 0");
+  const Candidate* cand = nullptr;
+  if (o.mechanism != "none") {
+    cand = find_candidate(o.mechanism);
+    if (!cand) throw std::invalid_argument("mechanism: unknown '" + o.mechanism + "'; known: none, " + candidate_names());
+    const std::string why = cand->unavailable(o.base);
+    if (!why.empty()) throw std::invalid_argument("mechanism: " + o.mechanism + " cannot be switched on: " + why);
+  }
+  std::vector<TriaxialConfig> configs;
+  for (double s : o.confining_stresses) {
+    TriaxialConfig c = o.base;
+    c.set_parameter("confining_stress", s);
+    if (cand) cand->apply_triaxial(c, o.strength);
+    c.output_dir.clear();
+    c.validate();
+    configs.push_back(c);
+  }
+  const calibration::TriaxialBatchRunner runner = o.runner ? o.runner : threaded_triaxial_runner(o.max_processes);
+  ConcealResult res;
+  res.runs = runner(configs, {});
+  for (std::size_t i = 0; i < res.runs.size(); ++i)
+    if (!res.runs[i].ok)
+      throw std::runtime_error("concealed run at " + n(o.confining_stresses[i]) + " Pa failed: " + res.runs[i].error);
+  fs::create_directories(o.folder);
+  Normal noise{o.noise_seed};
+  double d50 = 0;
+  try {
+    d50 = o.base.size_distribution().d50();
+  } catch (const std::exception&) {
+    d50 = 0.5 * (o.base.d_min + o.base.d_max);
+  }
+  std::ostringstream m;
+  m << "material: " << o.material << "\n"
+    << "source: synthetic laboratory (triaxial rig), " << o.confining_stresses.size() << " confining stresses\n"
+    << "recordings:\n";
+  for (std::size_t i = 0; i < res.runs.size(); ++i) {
+    const TriaxialResult& r = res.runs[i];
+    const std::string id = "triax-" + std::to_string(i + 1);
+    const double rel = o.relative_noise;
+    const double peak = r.peak_deviatoric_stress * (1 + rel * noise());
+    const double resid = r.residual_deviatoric_stress * (1 + rel * noise());
+    const double eps = std::max(1e-4, r.axial_strain_at_peak + o.strain_noise * noise());
+    m << "  - id: " << id << "\n    test: triaxial\n"
+      << "    conditions: {confining_stress_pa: " << n(o.confining_stresses[i]) << ", gravity_m_s2: " << n(o.base.gravity)
+      << ", sample_height_m: " << n(o.base.height) << ", sample_diameter_m: " << n(o.base.diameter)
+      << ", porosity: " << n(o.base.porosity) << ", particle_diameter_m: " << n(d50) << "}\n"
+      << "    measured: {peak_deviatoric_stress_pa: " << n(peak) << ", peak_deviatoric_stress_pa_std: " << n(rel * std::fabs(peak))
+      << ", residual_deviatoric_stress_pa: " << n(resid)
+      << ", residual_deviatoric_stress_pa_std: " << n(rel * std::fabs(resid)) << ", axial_strain_at_peak: " << n(eps)
+      << ", axial_strain_at_peak_std: " << n(std::max(o.strain_noise, 1e-4)) << "}\n"
+      << "    series: " << id << ".csv\n";
+    std::ostringstream csv;
+    csv << "axial_strain,deviatoric_stress_pa,volumetric_strain\n";
+    const double sq = rel * r.peak_deviatoric_stress;
+    for (const TriaxialPoint& p : r.curve)
+      csv << n(p.axial_strain) << "," << n(p.deviatoric_stress + sq * noise()) << ","
+          << n(p.volumetric_strain + 0.2 * o.strain_noise * noise()) << "\n";
+    write_file_atomically((fs::path(o.folder) / (id + ".csv")).string(), csv.str(), "concealed series");
+  }
+  res.manifest = (fs::path(o.folder) / "manifest.yaml").string();
+  write_file_atomically(res.manifest, m.str(), "concealed manifest");
+  res.key_file = o.key_file.empty() ? fs::path(o.folder).lexically_normal().string() + ".key.yaml" : o.key_file;
+  std::ostringstream k;
+  k << "# The label of a concealed recording set: what made it. The analysis never reads this file.\n"
+    << "set: " << o.folder << "\nmechanism: " << o.mechanism << "\nstrength: " << n(o.strength) << "\n"
+    << "parameter: " << (cand ? cand->parameter : std::string("-")) << "\n"
+    << "friction: " << n(o.base.particle_particle.friction) << "\nseed: " << o.base.seed << "\nnoise_seed: " << o.noise_seed
+    << "\nrelative_noise: " << n(o.relative_noise) << "\nstrain_noise: " << n(o.strain_noise) << "\n"
+    << "particles: " << res.runs.front().particles << "\n";
+  write_file_atomically(res.key_file, k.str(), "concealed key");
+  return res;
+}
+
+}  // namespace regolith::discrepancy

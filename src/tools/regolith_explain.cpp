@@ -1,0 +1,196 @@
+// regolith_explain: the mismatch analysis from the command line (ROS-free; doc/mismatch.md).
+//
+//   regolith_explain SET --baseline MATERIAL --out DIR [--candidates a,b,...] [--config TRIAXIAL.yaml]
+//                    [--set name=value ...] [--free name=lo:hi ...] [--sample-scale s] [--particle-scale s]
+//                    [--design-seeds n] [--noise-seeds n] [--fits n] [--seed s] [--alpha a] [--processes n]
+//                    [--no-plot]
+//   regolith_explain --generate DIR --mechanism none|NAME [--strength p] [--confining P1,P2,...]
+//                    [--noise r] [--noise-seed s] [--key FILE] [--config ...] [--set ...] [--processes n]
+//
+// SET: a recording-set folder or manifest (shared/recordings/FORMAT.md); its triaxial recordings
+//   are simulated at their own conditions. MATERIAL: a material file (read_material_yaml: material,
+//   contact, particle_particle, particle_wall); its physics replaces the protocol configuration's.
+// --config / --set: the triaxial protocol's settings (sample, preparation, shear, run control;
+//   config/protocols/triaxial.yaml's keys or TriaxialConfig parameter names); defaults: built-in.
+// --free: the baseline's parameters to calibrate (default friction=0.1:1.0).
+// --candidates: library names (default: all): adhesion, rolling_resistance, cementation, clumps,
+//   size_distribution, boundary_friction, stiffness_law, stiffness, damping.
+// Progress on stderr; the report (report.md, result.yaml, CSV tables, material.yaml, plots through
+// scripts/plot_mismatch.py) in DIR.
+// --generate: a concealed recording set (mechanism at strength p, noise added), its label in --key
+//   (default DIR.key.yaml), never in the set.
+// Exit status: 0 done, 1 bad command line or input (the message names the file, line and key).
+#include <yaml-cpp/yaml.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "discrepancy/analysis.hpp"
+#include "discrepancy/conceal.hpp"
+#include "discrepancy/report.hpp"
+#include "io/recordings.hpp"
+#include "io/yaml_section.hpp"
+
+using namespace regolith;
+using namespace regolith::discrepancy;
+namespace fs = std::filesystem;
+
+namespace {
+
+void usage(std::ostream& o) {
+  o << "usage: regolith_explain SET --baseline MATERIAL --out DIR [--candidates a,b,...] [--config TRIAXIAL.yaml]\n"
+       "                        [--set name=value ...] [--free name=lo:hi ...] [--sample-scale s] [--particle-scale s]\n"
+       "                        [--design-seeds n] [--noise-seeds n] [--fits n] [--seed s] [--alpha a] [--processes n]\n"
+       "                        [--no-plot]\n"
+       "       regolith_explain --generate DIR --mechanism none|NAME [--strength p] [--confining P1,P2,...] [--noise r]\n"
+       "                        [--noise-seed s] [--key FILE] [--config ...] [--set ...] [--processes n]\n"
+       "candidates: "
+    << candidate_names() << "\n";
+}
+
+double number(const std::string& s, const std::string& what) {
+  char* end = nullptr;
+  const double x = std::strtod(s.c_str(), &end);
+  if (s.empty() || !end || *end) throw std::invalid_argument(what + ": '" + s + "' is not a number");
+  return x;
+}
+
+std::vector<std::string> split(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  std::string tok;
+  while (std::getline(ss, tok, ','))
+    if (!tok.empty()) out.push_back(tok);
+  return out;
+}
+
+bool is_param(const std::string& n) {
+  for (const auto& p : TriaxialConfig::parameter_names())
+    if (p == n) return true;
+  return false;
+}
+
+std::string source_dir() {
+#ifdef REGOLITH_SOURCE_DIR
+  return REGOLITH_SOURCE_DIR;
+#else
+  return ".";
+#endif
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> args(argv + 1, argv + argc);
+  try {
+    std::string set, baseline, out, config, generate, key, mechanism = "none";
+    std::vector<std::pair<std::string, std::string>> sets;
+    AnalysisOptions o;
+    ConcealOptions g;
+    bool plot = true;
+    for (std::size_t i = 0; i < args.size(); ++i) {
+      const std::string& a = args[i];
+      auto value = [&]() -> std::string {
+        if (i + 1 >= args.size()) throw std::invalid_argument(a + ": missing value");
+        return args[++i];
+      };
+      if (a == "-h" || a == "--help") {
+        usage(std::cout);
+        return 0;
+      } else if (a == "--baseline") baseline = value();
+      else if (a == "--out") out = value();
+      else if (a == "--config") config = value();
+      else if (a == "--set") {
+        const std::string kv = value();
+        const auto eq = kv.find('=');
+        if (eq == std::string::npos || eq == 0) throw std::invalid_argument("--set " + kv + ": expected name=value");
+        sets.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
+      } else if (a == "--candidates") o.candidates = split(value());
+      else if (a == "--free") {
+        const std::string s = value();
+        const auto eq = s.find('='), colon = s.find(':', eq == std::string::npos ? 0 : eq);
+        if (eq == std::string::npos || colon == std::string::npos) throw std::invalid_argument("--free " + s + ": expected name=lo:hi");
+        o.free.push_back({s.substr(0, eq), number(s.substr(eq + 1, colon - eq - 1), "--free " + s),
+                          number(s.substr(colon + 1), "--free " + s)});
+      } else if (a == "--sample-scale") o.targets.sample_scale = number(value(), a);
+      else if (a == "--particle-scale") o.targets.particle_scale = number(value(), a);
+      else if (a == "--design-seeds") o.design_seeds = int(number(value(), a));
+      else if (a == "--noise-seeds") o.noise_seeds = int(number(value(), a));
+      else if (a == "--fits") o.max_fits = int(number(value(), a));
+      else if (a == "--seed") o.seed = std::uint64_t(number(value(), a));
+      else if (a == "--alpha") o.alpha = number(value(), a);
+      else if (a == "--processes") o.max_processes = g.max_processes = int(number(value(), a));
+      else if (a == "--no-plot") plot = false;
+      else if (a == "--generate") generate = value();
+      else if (a == "--mechanism") mechanism = value();
+      else if (a == "--strength") g.strength = number(value(), a);
+      else if (a == "--confining") {
+        g.confining_stresses.clear();
+        for (const std::string& s : split(value())) g.confining_stresses.push_back(number(s, "--confining"));
+      } else if (a == "--noise") g.relative_noise = number(value(), a);
+      else if (a == "--noise-seed") g.noise_seed = std::uint64_t(number(value(), a));
+      else if (a == "--key") key = value();
+      else if (!a.empty() && a[0] == '-') throw std::invalid_argument("unknown option " + a);
+      else if (set.empty()) set = a;
+      else throw std::invalid_argument("a second recording set '" + a + "' (one is analysed at a time)");
+    }
+    // the protocol settings
+    YAML::Node root;
+    if (!config.empty()) {
+      if (!fs::is_regular_file(config)) throw std::invalid_argument("--config: '" + config + "' not found");
+      root = YAML::LoadFile(config);
+    } else {
+      root = YAML::Load(TriaxialConfig().to_yaml());
+    }
+    std::vector<std::pair<std::string, double>> named;
+    for (const auto& [k, v] : sets) {
+      if (is_param(k)) named.emplace_back(k, number(v, "--set " + k));
+      else set_dotted_path(root, k, v);
+    }
+    TriaxialConfig base = TriaxialConfig::from_yaml(root, config.empty() ? "--set" : config);
+    for (const auto& [k, x] : named) base.set_parameter(k, x);
+    auto progress = [](const std::string& s) { std::cerr << "regolith_explain: " << s << std::endl; };
+    if (!generate.empty()) {
+      g.base = base;
+      g.mechanism = mechanism;
+      g.folder = generate;
+      g.key_file = key;
+      const ConcealResult r = generate_concealed_triaxial(g);
+      progress("wrote " + r.manifest + " (" + std::to_string(r.runs.size()) + " recordings, " +
+               std::to_string(r.runs.front().particles) + " spheres); label in " + r.key_file);
+      return 0;
+    }
+    if (set.empty()) throw std::invalid_argument("no recording set given (regolith_explain SET --baseline MATERIAL --out DIR)");
+    if (baseline.empty()) throw std::invalid_argument("--baseline MATERIAL is required");
+    if (out.empty()) throw std::invalid_argument("--out DIR is required");
+    o.recording_set = set;
+    o.baseline_material = baseline;
+    o.base = base;
+    o.progress = progress;
+    const AnalysisResult r = analyse_triaxial(o);
+    write_report(r, o, out);
+    progress("report in " + out + "/report.md");
+    if (plot) {
+      const std::string script = source_dir() + "/scripts/plot_mismatch.py";
+      if (fs::is_regular_file(script)) {
+        const std::string cmd = "/usr/bin/python3 '" + script + "' '" + out + "' >/dev/null 2>&1";
+        if (std::system(cmd.c_str()) != 0) progress("warning: the plots failed (" + cmd + ")");
+      }
+    }
+    std::cout << r.sentence << "\n\n" << r.conclusion << "\n";
+    return 0;
+  } catch (const RecordingError& e) {
+    std::cerr << "regolith_explain: recording set: " << e.what() << "\n";
+    return 1;
+  } catch (const YAML::Exception& e) {
+    std::cerr << "regolith_explain: YAML: " << e.what() << "\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "regolith_explain: " << e.what() << "\n";
+    return 1;
+  }
+}
