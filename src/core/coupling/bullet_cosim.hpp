@@ -20,6 +20,7 @@
 
 #include "coupling/bullet_rover.hpp"
 #include "coupling/driven_bodies.hpp"
+#include "geometry/wall.hpp"
 
 namespace regolith {
 

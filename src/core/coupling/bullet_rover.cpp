@@ -123,7 +123,7 @@ struct BulletRover::Impl {
     Iso frame_b = Iso::Identity();  // same frame in the child's COM frame
     Vec3 axis_in_frame = Vec3::UnitZ();  // the constraint's own axis (hinge z, slider x)
     std::unique_ptr<btTypedConstraint> constraint;
-    btJointFeedback feedback;
+    std::unique_ptr<btJointFeedback> feedback = std::make_unique<btJointFeedback>();  // stable address
     double max_effort = 1e9;
     bool motor = false;
     double target = 0;
@@ -486,7 +486,7 @@ void BulletRover::Impl::add_joint(const urdf::Joint& uj) {
   joints.push_back(std::move(j));
   Joint& jj = joints.back();
   if (jj.constraint) {
-    jj.constraint->setJointFeedback(&jj.feedback);
+    jj.constraint->setJointFeedback(jj.feedback.get());
     jj.constraint->enableFeedback(true);
     world->addConstraint(jj.constraint.get(), true);
   }
@@ -501,7 +501,8 @@ double BulletRover::Impl::measured_angle(const Joint& j) const {
 void BulletRover::Impl::apply_motor(Joint& j, double dt) {
   if (j.info.kind == JointKind::kRevolute || j.info.kind == JointKind::kContinuous) {
     auto* h = static_cast<btHingeConstraint*>(j.constraint.get());
-    h->enableAngularMotor(j.motor, j.target, j.max_effort * dt);  // Bullet's limit is an impulse
+    // Bullet's hinge motor drives parent relative to child, and its limit is an impulse.
+    h->enableAngularMotor(j.motor, -j.target, j.max_effort * dt);
   } else if (j.info.kind == JointKind::kPrismatic) {
     auto* s = static_cast<btSliderConstraint*>(j.constraint.get());
     s->setPoweredLinMotor(j.motor);
@@ -513,13 +514,13 @@ void BulletRover::Impl::apply_motor(Joint& j, double dt) {
 double BulletRover::Impl::effort_now(const Joint& j) const {
   if (!j.constraint || j.info.kind == JointKind::kFixed) return 0;
   const Vec3 a = joint_axis_world(j);
-  const Vec3 f = eig(j.feedback.m_appliedForceBodyB);
+  const Vec3 f = eig(j.feedback->m_appliedForceBodyB);
   if (j.info.kind == JointKind::kPrismatic) return f.dot(a);
   // Torque about the joint's pivot: the pivot rows' forces act at the pivot and carry no torque
   // about it, so what is left about the axis is the motor's and the limit's.
   const Vec3 pivot = joint_frame_world_b(j).translation();
   const Vec3 com = eig(links[j.info.child_link].body->getCenterOfMassPosition());
-  const Vec3 t = eig(j.feedback.m_appliedTorqueBodyB) - (pivot - com).cross(f);
+  const Vec3 t = eig(j.feedback->m_appliedTorqueBodyB) - (pivot - com).cross(f);
   return t.dot(a);
 }
 
@@ -705,6 +706,30 @@ void BulletRover::step(double period) {
   }
   for (auto& j : m.joints) j.effort_mean = j.effort_sum / period;
   m.time += period;
+}
+
+std::vector<double> drive_skid_steer(BulletRover& rover, double v, double omega) {
+  if (!std::isfinite(v) || !std::isfinite(omega))
+    throw std::invalid_argument("skid steer: the command (v, omega) must be finite");
+  const BodyState root = rover.link_state(0);
+  const Quat to_root = root.orientation.conjugate();
+  std::vector<double> out;
+  for (std::size_t k = 0; k < rover.wheel_count(); ++k) {
+    const int wk = static_cast<int>(k);
+    const int j = rover.wheel_joint(wk);
+    if (j < 0 || (rover.joint(j).kind != JointKind::kRevolute && rover.joint(j).kind != JointKind::kContinuous))
+      throw std::invalid_argument("skid steer: wheel '" + rover.wheel_shape(wk).link +
+                                  "' has no revolute or continuous joint");
+    const BodyState w = rover.wheel_state(wk);
+    const Vec3 local = to_root * (w.position - root.position);
+    // The joint axis in the root frame: a forward roll (along +x, z up) spins about +y.
+    const Vec3 axis_root = to_root * (rover.link_state(rover.wheel_link(wk)).orientation * rover.joint(j).axis);
+    const double sign = axis_root.y() >= 0 ? 1.0 : -1.0;
+    const double speed = sign * (v - omega * local.y()) / rover.wheel_shape(wk).radius;
+    rover.set_joint_velocity(j, speed);
+    out.push_back(speed);
+  }
+  return out;
 }
 
 }  // namespace regolith

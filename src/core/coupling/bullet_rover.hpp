@@ -147,4 +147,11 @@ class BulletRover {
 // Glob match with * (any run) and ? (one character), whole string.
 bool glob_match(const std::string& pattern, const std::string& text);
 
+// Skid steering from a body-frame command (v forward along the root link's x, omega about its
+// z): each wheel's joint is driven at (v - omega y_k) / r_k, y_k the wheel centre's lateral
+// offset in the root link's frame (left > 0) and r_k its radius, signed by the joint axis so
+// that positive v rolls forward. Throws std::invalid_argument for a non-finite command or a
+// wheel without a revolute / continuous joint. Returns the joint speeds set (rad/s).
+std::vector<double> drive_skid_steer(BulletRover& rover, double v, double omega);
+
 }  // namespace regolith
