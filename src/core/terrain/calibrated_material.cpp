@@ -47,14 +47,14 @@ std::string with_yaml_line(const YAML::Node& root, const std::string& file, cons
   if (end == std::string::npos) return message;
   const std::string path = message.substr(head.size(), end - head.size());
   // Walk the key path as far as it exists; the deepest node found gives the line.
-  YAML::Node cur = YAML::Clone(root);
+  YAML::Node cur(root);  // shares the tree: the marks are the file's
   int line = cur.IsDefined() ? cur.Mark().line : -1;
   std::size_t a = 0;
   while (a <= path.size()) {
     const std::size_t b = path.find('.', a);
     const std::string key = path.substr(a, b == std::string::npos ? std::string::npos : b - a);
     if (!cur.IsMap()) break;
-    const YAML::Node next = cur[key];
+    const YAML::Node next = static_cast<const YAML::Node&>(cur)[key];  // const: never inserts
     if (!next.IsDefined()) break;
     // the key's own mark is the better pointer for unknown keys; the value's for bad values
     for (const auto& kv : cur)

@@ -1,0 +1,35 @@
+#pragma once
+// Small beds for the bed tests (test_bed*.cpp): config/beds/test_tiny.yaml shrunk further, so
+// that one preparation takes a second or two.
+#include <unistd.h>
+
+#include <filesystem>
+#include <string>
+
+#include "terrain/bed.hpp"
+
+namespace regolith::bed_test {
+
+// A 30 x 21 mm bin, 15 mm deep, of 2.5-3.5 mm FJS-1 grains (a few hundred), rained fast.
+inline BedDescription micro_description() {
+  BedDescription d = read_bed_description("config/beds/test_tiny.yaml");
+  d.length = 0.03;
+  d.width = 0.021;
+  d.depth = 0.015;
+  d.pluviation.deposition_rate = 800;
+  d.settling.min_time = 0.01;
+  d.settling.max_time = 0.15;
+  d.threads = 2;
+  return d;
+}
+
+// A fresh folder under the system's temporary folder (per process: suites may run side by side).
+inline std::string temp_dir(const std::string& name) {
+  const auto p = std::filesystem::temp_directory_path() /
+                 ("regolith_test_bed_" + std::to_string(::getpid()) + "_" + name);
+  std::filesystem::remove_all(p);
+  std::filesystem::create_directories(p);
+  return p.string();
+}
+
+}  // namespace regolith::bed_test
