@@ -24,43 +24,40 @@ in_process: false          # true: simulate inside the node's process, one run a
 queue_timeout: 600         # s a long request waits for a running one before it is answered "busy"
 
 # ---------------------------------------------------------------- simulations
-# The defaults of /run_aor and the base configuration of every /calibrate run. Keys left out keep the
-# AorConfig defaults of src/core/protocols/angle_of_repose.hpp (or of aor/config_yaml when given).
+# The defaults of /run_aor and the base configuration of every /calibrate run: the protocol file
+# config_yaml (AorConfig::from_yaml), then any of the keys below, each overriding it. Keys left out
+# keep that file's values (or, without a file, the AorConfig defaults of
+# src/core/protocols/angle_of_repose.hpp, which are config/protocols/aor.yaml's values).
+# aor.launch sets config_yaml to config/protocols/aor_fjs1.yaml (the calibrated FJS-1 heap, about
+# two minutes) or, with quick:=true, loads config/aor_quick.yaml here (a 1000-sphere test of
+# seconds, which the rostests use).
 aor:
-  config_yaml: ""          # protocol YAML read with AorConfig::from_yaml first, e.g.
-                           # $(find regolith)/config/protocols/aor.yaml ("" = built-in defaults, which
-                           # are that file's values); the keys below override it
-  # The default is a small quick test (about 10 s on one core), not a seed-scale pile: 1000 soft 1 mm
-  # spheres in a 12 mm lifted cylinder. A seed-scale pile needs several thousand particles.
-  method: cylinder_lift    # funnel (ISO 4324, seed 001) | funnel_lifted (seed 000) | cylinder_lift (fast)
-  particles: 1000
-  d50: 0.001               # m, sphere diameter
-  gravity: 9.81            # m/s^2 (Moon 1.62)
-  seed: 1                  # packing seed; every design run uses the same one (common random numbers)
-  threads: 1               # OpenMP threads per simulation
-  max_time: 2.0            # s of simulated time before a run stops with a warning
-  geometry:                # any key of the protocol's geometry section (config/protocols/aor.yaml)
-    cylinder_diameter: 0.012
-    cylinder_height: 0.03
-    lift_speed: 0.1        # m/s
-    plate_diameter: 0.06
-  measure:                 # AorMeasureOptions (protocols/aor_measure.hpp)
-    crop_top_d50: 2        # the small pile cannot afford seed 001's 10 d50 crops
-    crop_bottom_d50: 1
-    bin_width_d50: 0.5     # radial bins of the surface profile (protocol default 1)
-    # min_points_per_side: 5
-    # section_half_thickness_d50: 1.5
-    # num_sections: 36
-  # contact:               # sub-model per slot (src/core/contact/registry.cpp); the protocol default
-  #   normal: hertz        # is seed 001's hertz / seed001 damping / linear_coulomb / linear_spring_limit
-  #   damping: seed001
-  #   tangential: linear_coulomb
-  #   rolling: linear_spring_limit   # must read rolling_friction for it to be calibrated
-  #   adhesion: none       # jkr reads surface_energy; distance_fraction reads adhesive_*
-  parameters:              # any AorConfig::set_parameter name: value
-    youngs_modulus: 5.0e+6 # Pa: soft particles allow a large time step (quick, not FJS-1's 42.5 MPa)
-    friction: 0.4          # particle-particle static friction
-    rolling_friction: 0.08
+  config_yaml: ""          # protocol YAML, e.g. $(find regolith)/config/protocols/aor_fjs1.yaml
+  # method: funnel         # funnel (ISO 4324, seed 001) | funnel_lifted (seed 000) | cylinder_lift (fast)
+  # particles: 3000
+  # d50: 0.0015            # m, sphere diameter
+  # gravity: 9.81          # m/s^2 (Moon 1.62)
+  # seed: 1                # packing seed; every design run uses the same one (common random numbers)
+  # threads: 1             # OpenMP threads per simulation
+  # max_time: 10           # s of simulated time before a run stops with a warning
+  # time_step: 0           # s, 0 = from the critical time step
+  # settle_ke_per_particle: 1.0e-9   # J
+  # stop_ke_per_particle: 1.0e-9     # J
+  # min_settle_time: 0.05  # s
+  # progress_interval: 0.01  # s of simulated time between progress reports
+  # size_distribution_yaml: ""       # a size distribution (world/size_distribution) as YAML text
+  # shape: sphere          # sphere | a clump template (config/clumps/*.yaml)
+  # fill_method: lattice   # lattice | random
+  # geometry:              # funnel_outlet_diameter, funnel_top_diameter, funnel_cone_height,
+  #   cylinder_diameter: 0.03  # funnel_cylinder_height, funnel_height, lift_gap_diameters,
+  #                        # plate_diameter, cylinder_diameter, cylinder_height, lift_speed (m, m/s)
+  # measure:               # AorMeasureOptions (protocols/aor_measure.hpp): crop_top_d50,
+  #   crop_top_d50: 10     # crop_bottom_d50, bin_width_d50, section_half_thickness_d50,
+  #                        # min_points_per_side, num_sections
+  # contact:               # sub-model per slot (src/core/contact/registry.cpp): normal, damping,
+  #   rolling: linear_spring_limit   # tangential, rolling, adhesion
+  # parameters:            # any AorConfig::set_parameter name: value (friction, rolling_friction,
+  #   friction: 0.7        # restitution, youngs_modulus, wall_friction, ...)
 
 # ---------------------------------------------------------------- calibration
 # Defaults of /calibrate for the fields a request leaves at 0 / "" (the request must always name its

@@ -6,7 +6,10 @@
                                             them on /triaxial/result, then serves /run_triaxial,
                                             /calibrate and /run_aor
      roslaunch regolith triaxial.launch run_at_start:=false   only serves
-     Arguments left empty keep the value of the config file; every parameter is documented there. -->
+     /run_aor and the angle-of-repose half of /calibrate use the quick test of config/aor_quick.yaml.
+     Arguments left empty keep the value of the config file; every parameter is documented there.
+     The node refuses to start on a parameter it does not know (a misspelt key), and the launch
+     then ends. -->
 <launch>
   <arg name="config" default="$(find regolith)/config/calibration.yaml"/>
   <arg name="node_output" default="screen"/>
@@ -23,8 +26,9 @@
   <arg name="max_processes" default=""/>       <!-- tests at once (child processes) -->
   <arg name="in_process" default=""/>          <!-- true: simulate inside the node's process -->
 
-  <node pkg="regolith" type="calibration_node" name="calibration_node" output="$(arg node_output)">
+  <node pkg="regolith" type="calibration_node" name="calibration_node" output="$(arg node_output)" required="true">
     <rosparam command="load" file="$(arg config)"/>
+    <rosparam command="load" ns="aor" file="$(find regolith)/config/aor_quick.yaml"/>
     <param name="run_at_start" type="bool" value="$(arg run_at_start)"/>
     <param name="startup_task" type="str" value="$(arg startup_task)"/>
     <param if="$(eval arg('triaxial_config_yaml') != '')" name="triaxial/config_yaml" type="str"

@@ -9,6 +9,8 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "param_check.hpp"
+
 namespace regolith::ros_interface {
 namespace {
 
@@ -16,9 +18,9 @@ using XmlRpc::XmlRpcValue;
 
 std::string label(const std::string& key) { return "~" + key; }
 
-bool get_value(const ros::NodeHandle& nh, const std::string& key, XmlRpcValue& v) {
-  return nh.hasParam(key) && nh.getParam(key, v);
-}
+// Every read goes through the ParamSource, which notes the key: load_settings then refuses any
+// parameter of the namespace that no reader asked for.
+bool get_value(const ParamSource& nh, const std::string& key, XmlRpcValue& v) { return nh.get(key, v); }
 
 double to_number(XmlRpcValue& v, const std::string& key) {
   if (v.getType() == XmlRpcValue::TypeDouble) return static_cast<double>(v);
@@ -26,7 +28,7 @@ double to_number(XmlRpcValue& v, const std::string& key) {
   throw std::invalid_argument(label(key) + ": expected a number");
 }
 
-void read_number(const ros::NodeHandle& nh, const std::string& key, double& out) {
+void read_number(const ParamSource& nh, const std::string& key, double& out) {
   XmlRpcValue v;
   if (!get_value(nh, key, v)) return;
   const double d = to_number(v, key);
@@ -34,7 +36,7 @@ void read_number(const ros::NodeHandle& nh, const std::string& key, double& out)
   out = d;
 }
 
-void read_int(const ros::NodeHandle& nh, const std::string& key, long& out, long min_value) {
+void read_int(const ParamSource& nh, const std::string& key, long& out, long min_value) {
   XmlRpcValue v;
   if (!get_value(nh, key, v)) return;
   if (v.getType() != XmlRpcValue::TypeInt) throw std::invalid_argument(label(key) + ": expected an integer");
@@ -43,14 +45,14 @@ void read_int(const ros::NodeHandle& nh, const std::string& key, long& out, long
   out = i;
 }
 
-void read_bool(const ros::NodeHandle& nh, const std::string& key, bool& out) {
+void read_bool(const ParamSource& nh, const std::string& key, bool& out) {
   XmlRpcValue v;
   if (!get_value(nh, key, v)) return;
   if (v.getType() != XmlRpcValue::TypeBoolean) throw std::invalid_argument(label(key) + ": expected true or false");
   out = static_cast<bool>(v);
 }
 
-void read_string(const ros::NodeHandle& nh, const std::string& key, std::string& out) {
+void read_string(const ParamSource& nh, const std::string& key, std::string& out) {
   XmlRpcValue v;
   if (!get_value(nh, key, v)) return;
   if (v.getType() != XmlRpcValue::TypeString) throw std::invalid_argument(label(key) + ": expected a string");
@@ -58,7 +60,7 @@ void read_string(const ros::NodeHandle& nh, const std::string& key, std::string&
 }
 
 template <class T, class F>
-void read_list(const ros::NodeHandle& nh, const std::string& key, std::vector<T>& out, F convert) {
+void read_list(const ParamSource& nh, const std::string& key, std::vector<T>& out, F convert) {
   XmlRpcValue v;
   if (!get_value(nh, key, v)) return;
   if (v.getType() != XmlRpcValue::TypeArray) throw std::invalid_argument(label(key) + ": expected a list");
@@ -66,7 +68,7 @@ void read_list(const ros::NodeHandle& nh, const std::string& key, std::vector<T>
   for (int i = 0; i < v.size(); ++i) out.push_back(convert(v[i], key + "[" + std::to_string(i) + "]"));
 }
 
-void read_aor(const ros::NodeHandle& nh, CalibrationNodeSettings& s) {
+void read_aor(const ParamSource& nh, CalibrationNodeSettings& s) {
   AorConfig& c = s.calibration.base;
   read_string(nh, "aor/config_yaml", s.aor_config_yaml);
   if (!s.aor_config_yaml.empty()) {
@@ -138,7 +140,7 @@ void read_aor(const ros::NodeHandle& nh, CalibrationNodeSettings& s) {
   }
 }
 
-void read_calibration(const ros::NodeHandle& nh, CalibrationNodeSettings& s) {
+void read_calibration(const ParamSource& nh, CalibrationNodeSettings& s) {
   calibration::AorCalibrationOptions& o = s.calibration;
   // Built-in defaults: seed 000's campaign.
   o.design = "factorial";
@@ -194,7 +196,7 @@ void read_calibration(const ros::NodeHandle& nh, CalibrationNodeSettings& s) {
 // ~triaxial/*: config_yaml first (the whole protocol file), then the keys that a request can also
 // change (lateral, bond, seed, particles, parameters), then the shear-window keys a short test
 // needs, then confining_stresses. Errors name the ~parameter.
-void read_triaxial(const ros::NodeHandle& nh, CalibrationNodeSettings& s) {
+void read_triaxial(const ParamSource& nh, CalibrationNodeSettings& s) {
   TriaxialNodeSettings& t = s.triaxial;
   TriaxialConfig& c = t.base;
   read_string(nh, "triaxial/config_yaml", t.config_yaml);
@@ -275,7 +277,8 @@ std::string default_output_root() {
   return "/tmp/regolith";
 }
 
-CalibrationNodeSettings load_settings(const ros::NodeHandle& nh) {
+CalibrationNodeSettings load_settings(const ros::NodeHandle& private_nh) {
+  const ParamSource nh(private_nh);
   CalibrationNodeSettings s;
   read_string(nh, "frame_id", s.frame_id);
   if (s.frame_id.empty()) throw std::invalid_argument(label("frame_id") + ": empty");
@@ -304,6 +307,9 @@ CalibrationNodeSettings load_settings(const ros::NodeHandle& nh) {
   read_aor(nh, s);
   read_calibration(nh, s);
   read_triaxial(nh, s);
+  // A parameter of the namespace that none of the readers above asked for is a typo or a stale
+  // key: refuse to start, naming it.
+  nh.check_all_read(private_nh.getNamespace());
   return s;
 }
 

@@ -49,8 +49,10 @@ struct CalibrationNodeSettings {
 
 // Reads ~frame_id, ~run_at_start, ..., ~aor/*, ~calibration/* and ~triaxial/* (see
 // config/calibration.yaml).
-// Throws std::invalid_argument naming the parameter (e.g. "~aor/parameters/frction: unknown
-// parameter") for a bad value; the node then refuses to start.
+// Throws std::invalid_argument naming the parameter for a bad value (e.g. "~aor/parameters/frction:
+// unknown parameter") and for a parameter of the namespace that it does not read ("~aor/partcles:
+// unknown parameter of /calibration_node (did you mean ~aor/particles?)", param_check.hpp); the
+// node then refuses to start.
 CalibrationNodeSettings load_settings(const ros::NodeHandle& private_nh);
 
 // $ROS_HOME/regolith, else $HOME/.ros/regolith, else /tmp/regolith.
