@@ -30,8 +30,8 @@ pps_of() { awk '/^particle_steps_per_s/ {v=$2} END {print v}' "$1"; }
 
 # BENCH_CPU=C pins every one-thread (one-process) run to CPU C with taskset, LIGGGHTS' too; runs
 # on more threads stay unpinned. On this VM the two vCPUs differ in speed by up to 30 %, and
-# which one an unpinned one-thread run lands on was most of the "bimodal" spread of earlier
-# sessions (bench/README.md, session 7). Empty (the default): unpinned.
+# which one an unpinned one-thread run lands on was most of the "bimodal" spread of unpinned
+# runs (bench/README.md, "pinned runs"). Empty (the default): unpinned.
 on_cpu() {  # THREADS CMD...: runs CMD, pinned when BENCH_CPU is set and THREADS is 1
   local t=$1
   shift

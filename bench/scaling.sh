@@ -7,7 +7,7 @@
 # column takes a while to settle the first time).
 # One-thread runs go on CPU $BENCH_CPU when it is set; BENCH_CPUS="0 1" runs each one-thread case
 # once on each listed CPU per repeat instead, and summarises them per CPU (the vCPUs of this VM
-# differ in speed: bench/README.md, session 7).
+# differ in speed: bench/README.md, "pinned runs").
 set -eo pipefail
 R=${1:-3} NS=${2:-"5000 20000 80000"} TS=${3:-"1 2"}
 here=$(cd "$(dirname "$0")" && pwd)

@@ -1,7 +1,7 @@
 // Diagnostic, not part of the engine: an LD_PRELOAD allocator that puts every allocation of
 // 64 KiB or more in its own mmap, starting at a chosen offset within its first page, to test
 // whether the relative placement of the per-particle arrays (4K aliasing, cache-set conflicts)
-// moves the engine's speed (bench/README.md, session 7: it does not).
+// moves the engine's speed (bench/README.md, "allocation placement": it does not).
 //   gcc -O2 -shared -fPIC bench/diag/stagger_alloc.c -o /tmp/libstagger.so
 //   LD_PRELOAD=/tmp/libstagger.so STAGGER_MODE=1 regolith_bench --n 20000 --threads 1 ...
 // STAGGER_MODE: 0 every array at offset 64; 1 offsets 64 + 256 k (k = 0..14, in turn);
