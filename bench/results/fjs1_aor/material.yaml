@@ -50,7 +50,7 @@ calibration:
     rolling_friction: {value: 0.65201915814506373, lower: 0.5936911941287798, upper: 0.69999345635103927, range: [0.40000000000000002, 0.69999999999999996]}
   target_angle_deg: 40.899999999999999
   target_std_deg: 1.1699999999999999
-  target_source: /work/shared/recordings/fjs1-aor/manifest.yaml#aor-1g
+  target_source: data/recordings/fjs1-aor/manifest.yaml#aor-1g
   response_model:
     kind: quadratic
     equation: AoR = 38.8426 + 1.18275*x1 + 2.38662*x2 - 1.78314*x1^2 + 0.872007*x2^2 - 0.883561*x1*x2
@@ -67,7 +67,7 @@ calibration:
   confirmed_angle_deg: 40.245233572274003
   confirmed_angle_std_deg: 2.1324589305757398
   within_target_std: true
-  runs_csv: /work/cal/fjs1_b/runs.csv
-  aor_config: /work/cal/fjs1_b/calibrated_aor.yaml
+  runs_csv: runs.csv
+  aor_config: calibrated_aor.yaml
   warnings:
     - recording method 'funnel' differs from the requested 'funnel_lifted'; keeping 'funnel_lifted'

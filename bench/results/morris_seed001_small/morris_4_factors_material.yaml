@@ -74,7 +74,7 @@ calibration:
     restitution: {mu: -0.05251884869919584, mu_star: 1.7165241708528896, sigma: 1.9583841538543247}
     rolling_friction: {mu: 6.2387814243183257, mu_star: 6.2387814243183257, sigma: 2.7391774755580296}
     tangential_stiffness_ratio: {mu: 2.0558191251436404, mu_star: 3.2513463768357576, sigma: 2.9937312571758961}
-  runs_csv: /work/cal/morris4/runs.csv
-  aor_config: /work/cal/morris4/calibrated_aor.yaml
+  runs_csv: runs.csv
+  aor_config: calibrated_aor.yaml
   warnings:
     - target 0 (AoR = 35 +- 1) is outside the model's reachable range [9.837, 24.05] over the box; returning the closest point (max |z| = 10.95)

@@ -37,7 +37,7 @@ bond: {normal_stiffness: 100000000, shear_stiffness: 85000000, radius_multiplier
 calibration:
   date: 2026-12-17T19:00:41Z
   test: triaxial
-  recording_set: /work/shared/recordings/qhe-triaxial
+  recording_set: data/recordings/qhe-triaxial
   design: factorial
   design_points: 9
   simulations: 27
@@ -68,7 +68,7 @@ calibration:
       - ln_q_triax-25k = 12.092 + 0.28183*x1 + 0.21755*x2 - 0.078948*x1^2 - 0.049357*x2^2 + 0.065044*x1*x2
     r_squared: [0.99812440843117267, 0.999338384581413, 0.99974864228774429]
   inertial_numbers: [0.001, 0.0009999999999999998, 0.001]
-  triaxial_config: /work/tri_runs/cal3/calibrated_triaxial.yaml
+  triaxial_config: calibrated_triaxial.yaml
   warnings:
     - "response models: every target is within its model's range but they cannot all be met within 1 std; returning the closest point (max |z| = 1.064)"
     - "confirmation triax-6.25k: porosity after consolidation 0.39840480061869588 differs from the target 0.38 by more than 0.01 (a target denser than frictionless random close packing is not reachable; a looser one needs a higher preparation.prep_friction)"
