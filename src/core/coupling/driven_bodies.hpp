@@ -37,6 +37,9 @@ struct BodyLoad {
 class DrivenBodies {
  public:
   explicit DrivenBodies(World& world);
+  ~DrivenBodies();
+  DrivenBodies(const DrivenBodies&) = delete;
+  DrivenBodies& operator=(const DrivenBodies&) = delete;
   // Adds a body whose boundary is `shape` (built in the body frame, reference point at the
   // origin); the world takes the wall. Returns the body's index.
   int add(std::unique_ptr<Wall> shape, const std::string& name, const BodyState& initial = {});
@@ -50,6 +53,14 @@ class DrivenBodies {
   std::size_t advance(double period);
   const BodyLoad& load(int body) const;
   Wall& wall(int body);
+  const Wall& wall(int body) const;
+  const std::string& name(int body) const;
+  int find(const std::string& name) const;  // index of the body of that name, -1 if none
+  // Substeps advance(period) takes at the world's time step: round(period / dt), at least 1.
+  std::size_t substeps(double period) const;
+  // Reads each body's pose and twist back from its wall, e.g. after a checkpoint restore has
+  // re-posed the walls (io/checkpoint), so that the next advance() continues from there.
+  void sync_from_walls();
 
  private:
   World& world_;

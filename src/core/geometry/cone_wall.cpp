@@ -123,4 +123,25 @@ void ConeWall::apply_motion(const Vec3& translation, const Quat& rotation, const
   ref_ = (ref_ - ref_.dot(axis_) * axis_).normalized();
 }
 
+bool ConeWall::bounding_sphere(Vec3& centre, double& radius) const {
+  centre = point_ + 0.5 * (zb_ + zt_) * axis_;
+  radius = std::hypot(std::max(rb_, rt_), 0.5 * (zt_ - zb_));
+  return true;
+}
+
+bool ConeWall::record_body_shape() {
+  const Quat inv = orientation.conjugate();
+  body_point_ = inv * (point_ - origin);
+  body_axis_ = inv * axis_;
+  body_ref_ = inv * ref_;
+  return true;
+}
+
+void ConeWall::place_body_shape() {
+  point_ = origin + orientation * body_point_;
+  axis_ = (orientation * body_axis_).normalized();
+  ref_ = orientation * body_ref_;
+  ref_ = (ref_ - ref_.dot(axis_) * axis_).normalized();
+}
+
 }  // namespace regolith

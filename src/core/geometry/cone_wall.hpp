@@ -40,15 +40,19 @@ class ConeWall : public Wall {
   double r_top() const { return rt_; }
   bool inside() const { return inside_; }
   double radius_at(double z) const;  // along the generatrix line, z measured from axis_point
+  bool bounding_sphere(Vec3& centre, double& radius) const override;
 
  protected:
   void apply_motion(const Vec3& translation, const Quat& rotation, const Vec3& pivot) override;
+  bool record_body_shape() override;
+  void place_body_shape() override;
 
  private:
   void meridian(const Vec3& c, double t, double s, const Vec3& er, double r, double range,
                 int feature0, std::vector<WallContactPoint>& out) const;
 
   Vec3 point_, axis_, ref_;
+  Vec3 body_point_ = Vec3::Zero(), body_axis_ = Vec3::UnitZ(), body_ref_ = Vec3::UnitX();
   double zb_, rb_, zt_, rt_;
   bool inside_;
   // Generatrix in the meridian plane (z, rho): unit direction (gz, gr), length len_, and the

@@ -117,4 +117,26 @@ void CylinderWall::apply_motion(const Vec3& translation, const Quat& rotation, c
   ref_ = (ref_ - ref_.dot(axis_) * axis_).normalized();
 }
 
+bool CylinderWall::bounding_sphere(Vec3& centre, double& radius) const {
+  if (!std::isfinite(z0_) || !std::isfinite(z1_)) return false;
+  centre = point_ + 0.5 * (z0_ + z1_) * axis_;
+  radius = std::hypot(radius_, 0.5 * (z1_ - z0_));
+  return true;
+}
+
+bool CylinderWall::record_body_shape() {
+  const Quat inv = orientation.conjugate();
+  body_point_ = inv * (point_ - origin);
+  body_axis_ = inv * axis_;
+  body_ref_ = inv * ref_;
+  return true;
+}
+
+void CylinderWall::place_body_shape() {
+  point_ = origin + orientation * body_point_;
+  axis_ = (orientation * body_axis_).normalized();
+  ref_ = orientation * body_ref_;
+  ref_ = (ref_ - ref_.dot(axis_) * axis_).normalized();
+}
+
 }  // namespace regolith

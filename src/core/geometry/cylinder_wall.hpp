@@ -30,6 +30,7 @@ class CylinderWall : public Wall {
   std::string kind() const override { return "cylinder"; }
   void advance(double dt) override;                 // rigid motion, then radius += rate * dt
   Vec3 velocity_at(const Vec3& p) const override;  // rigid velocity + radial rate * radial unit
+  bool bounding_sphere(Vec3& centre, double& radius) const override;  // bounded at both ends only
 
   double radius() const { return radius_; }
   void set_radius(double r);  // > 0
@@ -43,11 +44,14 @@ class CylinderWall : public Wall {
 
  protected:
   void apply_motion(const Vec3& translation, const Quat& rotation, const Vec3& pivot) override;
+  bool record_body_shape() override;
+  void place_body_shape() override;
 
  private:
   Vec3 radial_unit(const Vec3& d, double& rho) const;
 
   Vec3 point_, axis_, ref_;  // ref_: a fixed perpendicular, used for centres on the axis
+  Vec3 body_point_ = Vec3::Zero(), body_axis_ = Vec3::UnitZ(), body_ref_ = Vec3::UnitX();
   double radius_, radial_velocity_ = 0;
   bool inside_;
   double z0_, z1_;

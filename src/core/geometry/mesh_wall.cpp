@@ -53,7 +53,84 @@ MeshWall::MeshWall(SurfaceMesh mesh, double cell_size) : mesh_(std::move(mesh)) 
   if (usable == 0) throw std::invalid_argument("mesh: every triangle has zero area");
   tol_scale_ = (hi - lo).norm() + std::max(lo.cwiseAbs().maxCoeff(), hi.cwiseAbs().maxCoeff());
   origin = 0.5 * (lo + hi);  // torque and rotation about the box centre unless the user says so
+  local_centre_ = origin;
+  local_radius_ = 0.5 * (hi - lo).norm();
   set_cell_size(cell_size);
+  build_adjacency();
+}
+
+// Vertices are welded by position (within the coincidence tolerance), so that an STL soup, whose
+// triangles each carry their own corners, has the same neighbours as an indexed mesh.
+void MeshWall::build_adjacency() {
+  const std::size_t ntri = tris_.size(), nc = 3 * ntri;
+  std::vector<Vec3> corner(nc);
+  for (std::size_t k = 0; k < ntri; ++k)
+    for (int j = 0; j < 3; ++j) corner[3 * k + j] = mesh_.vertices[mesh_.triangles[k][j]];
+  std::vector<std::uint32_t> order(nc);
+  for (std::size_t i = 0; i < nc; ++i) order[i] = std::uint32_t(i);
+  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+    const Vec3 &p = corner[a], &q = corner[b];
+    if (p.x() != q.x()) return p.x() < q.x();
+    if (p.y() != q.y()) return p.y() < q.y();
+    if (p.z() != q.z()) return p.z() < q.z();
+    return a < b;
+  });
+  const double tol = 1e-9 * tol_scale_;
+  std::vector<std::uint32_t> weld(nc, ~std::uint32_t(0));
+  std::uint32_t ids = 0;
+  for (std::size_t a = 0; a < nc; ++a) {
+    const std::uint32_t i = order[a];
+    if (weld[i] != ~std::uint32_t(0)) continue;
+    weld[i] = ids;
+    for (std::size_t b = a + 1; b < nc && corner[order[b]].x() - corner[i].x() <= tol; ++b) {
+      const std::uint32_t j = order[b];
+      if (weld[j] == ~std::uint32_t(0) && (corner[j] - corner[i]).cwiseAbs().maxCoeff() <= tol) weld[j] = ids;
+    }
+    ++ids;
+  }
+  // welded vertex -> triangles, then each triangle's neighbours through its three vertices
+  std::vector<std::uint32_t> vstart(ids + 1, 0), vtri(nc);
+  for (std::size_t c = 0; c < nc; ++c) ++vstart[weld[c] + 1];
+  for (std::uint32_t v = 0; v < ids; ++v) vstart[v + 1] += vstart[v];
+  std::vector<std::uint32_t> fill(vstart.begin(), vstart.end() - 1);
+  for (std::size_t c = 0; c < nc; ++c) vtri[fill[weld[c]]++] = std::uint32_t(c / 3);
+  adj_start_.assign(ntri + 1, 0);
+  adj_.clear();
+  std::vector<std::uint32_t> near;
+  for (std::size_t k = 0; k < ntri; ++k) {
+    near.clear();
+    for (int j = 0; j < 3; ++j) {
+      const std::uint32_t v = weld[3 * k + j];
+      near.insert(near.end(), vtri.begin() + vstart[v], vtri.begin() + vstart[v + 1]);
+    }
+    std::sort(near.begin(), near.end());
+    near.erase(std::unique(near.begin(), near.end()), near.end());
+    adj_.insert(adj_.end(), near.begin(), near.end());
+    adj_start_[k + 1] = std::uint32_t(adj_.size());
+  }
+}
+
+bool MeshWall::features_adjacent(int a, int b) const {
+  if (a < 0 || b < 0 || std::size_t(a) >= tris_.size() || std::size_t(b) >= tris_.size()) return false;
+  return std::binary_search(adj_.begin() + adj_start_[a], adj_.begin() + adj_start_[a + 1], std::uint32_t(b));
+}
+
+bool MeshWall::bounding_sphere(Vec3& centre, double& radius) const {
+  centre = rotation_ * local_centre_ + position_;
+  radius = local_radius_;
+  return true;
+}
+
+bool MeshWall::record_body_shape() {
+  const Quat inv = orientation.conjugate();
+  body_rotation_ = (inv * rotation_).normalized();
+  body_position_ = inv * (position_ - origin);
+  return true;
+}
+
+void MeshWall::place_body_shape() {
+  rotation_ = (orientation * body_rotation_).normalized();
+  position_ = origin + orientation * body_position_;
 }
 
 void MeshWall::set_cell_size(double h) {

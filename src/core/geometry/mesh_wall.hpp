@@ -15,8 +15,10 @@
 //     once, by the lowest triangle index, so the owner does not flicker with rounding.
 // "Contains" is geometric (within a tolerance), so STL triangle soups need no vertex welding. At a
 // concave edge the shallower overlap of the two faces is dropped, as on a smooth surface.
-// The feature id of a contact is its triangle index (so history restarts when a sphere slides
-// from one triangle to the next).
+// The feature id of a contact is its triangle index. The contact history follows a grain across
+// the mesh: when its contact moves to a triangle that shares a vertex with the one it was on
+// (positions within the tolerance, so soups work too), the world carries the friction and rolling
+// springs over (features_adjacent), as one contact sliding on one surface.
 //
 // The mesh and a uniform grid of its triangles live in the mesh's own frame; motion only updates
 // the pose x_world = rotation * x_local + position, so a moving mesh never re-bins its triangles.
@@ -40,6 +42,10 @@ class MeshWall : public Wall {
                      std::vector<WallContactPoint>& out) const override;
   SurfaceMesh surface(double resolution) const override;  // the triangles, world coordinates
   std::string kind() const override { return "mesh"; }
+  bool bounding_sphere(Vec3& centre, double& radius) const override;
+  bool history_follows() const override { return true; }
+  // Triangles a and b share a vertex (or are the same triangle).
+  bool features_adjacent(int a, int b) const override;
 
   std::size_t triangle_count() const { return mesh_.triangles.size(); }
   std::size_t vertex_count() const { return mesh_.vertices.size(); }
@@ -54,6 +60,8 @@ class MeshWall : public Wall {
 
  protected:
   void apply_motion(const Vec3& translation, const Quat& rotation, const Vec3& pivot) override;
+  bool record_body_shape() override;
+  void place_body_shape() override;
 
  private:
   struct Tri {
@@ -81,6 +89,13 @@ class MeshWall : public Wall {
   double h_ = 0;
   int n_[3] = {1, 1, 1};
   std::vector<std::uint32_t> cell_start_, cell_tris_;
+  // the triangles sharing a vertex with each triangle, sorted (CSR)
+  std::vector<std::uint32_t> adj_start_, adj_;
+  Vec3 local_centre_ = Vec3::Zero();  // bounding sphere, mesh frame
+  double local_radius_ = 0;
+  Quat body_rotation_ = Quat::Identity();  // the mesh pose relative to the body frame
+  Vec3 body_position_ = Vec3::Zero();
+  void build_adjacency();
 };
 
 }  // namespace regolith

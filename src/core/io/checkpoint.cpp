@@ -353,6 +353,15 @@ Snapshot parse(const std::string& path) {
 void repose(Wall& w, const WallRecord& rec) {
   auto* cyl = dynamic_cast<CylinderWall*>(&w);
   if (cyl && rec.extra.size() != 2) throw CheckpointError("cylinder '" + rec.name + "': no radius saved");
+  if (w.posed()) {  // placed from outside (Wall::set_pose): its geometry is a function of the pose, exact
+    w.set_pose(rec.origin, rec.orientation, rec.velocity, rec.angular_velocity);
+    w.enabled = rec.enabled;
+    if (cyl) {
+      cyl->set_radius(rec.extra[0]);
+      cyl->set_radial_velocity(rec.extra[1]);
+    }
+    return;
+  }
   if (cyl) cyl->set_radial_velocity(0);  // the re-posing step below must not change the radius
   const Quat dq = (rec.orientation * w.orientation.conjugate()).normalized();
   const Eigen::AngleAxisd aa(dq);

@@ -8,8 +8,9 @@
 // The set-up (materials, contact model, walls, settings) is not rebuilt from the file: restore into
 // a world configured the same way (the same YAML), which is checked where a mismatch would make the
 // state meaningless (material names, contact composition, wall kinds, order and shape, clump count).
-// Walls that moved are re-posed rigidly from their set-up pose: exact for walls at rest, to
-// round-off for moved ones (Wall has no interface to set its world-space geometry).
+// Walls that moved are re-posed rigidly from their set-up pose: exact for walls at rest and for
+// walls placed from outside (Wall::set_pose, whose geometry is a function of the pose), to
+// round-off for other moved ones.
 //
 // Layout: "RGLTCKPT" | u32 version | u32 byte-order tag | u64 payload bytes | payload | u64
 // FNV-1a of the payload. Native byte order; a file from a foreign-endian host is refused.

@@ -605,20 +605,36 @@ void World::wall_forces_range(long lo, long hi, int tid, const WallPlaneScreen* 
   const KinView kin = tbuf_[std::size_t(tid)].kin;
   Vec3* wf = wall_f_.data() + std::size_t(tid) * nw;
   Vec3* wt = wall_t_.data() + std::size_t(tid) * nw;
+  std::size_t* wc = wall_c_.data() + std::size_t(tid) * nw;
   // PlaneWall::find_contacts' own test, inline: most particles are far from every plane
   auto beyond = [&](const WallPlaneScreen& ps, const Vec3& x, double r) {
     const double d = (x.x() - ps.px) * ps.nx + (x.y() - ps.py) * ps.ny + (x.z() - ps.pz) * ps.nz;
     return d - r >= gap_ || d < -r;
   };
-  // The enabled walls, when all are planes, screened together (else every particle goes through).
-  WallPlaneScreen scr[4];
+  // Outside a bounded wall's sphere by more than the reach: find_contacts could find nothing
+  // (every contact point lies on the surface, within the radius plus the reach of the centre),
+  // so skipping it changes no bit.
+  auto outside = [&](const WallPlaneScreen& ps, const Vec3& x, double r) {
+    const double dx = x.x() - ps.cx, dy = x.y() - ps.cy, dz = x.z() - ps.cz;
+    const double reach = ps.radius + r + gap_;
+    return dx * dx + dy * dy + dz * dz > reach * reach * (1 + 1e-12);
+  };
+  auto screened_out = [&](const WallPlaneScreen& ps, const Vec3& x, double r) {
+    return ps.plane ? beyond(ps, x, r) : ps.sphere && outside(ps, x, r);
+  };
+  // The enabled walls, when all are planes or bounded, screened together (else every particle
+  // goes through).
+  WallPlaneScreen scr[8];
   int nscr = 0;
   bool screenable = true;
   for (std::size_t k = 0; k < nw; ++k) {
     if (!walls_[k]->enabled) continue;
-    if (!planes[k].plane || nscr == 4) screenable = false;
+    if (!(planes[k].plane || planes[k].sphere) || nscr == 8) screenable = false;
     else scr[nscr++] = planes[k];
   }
+  // history carried to an adjacent feature (Wall::features_adjacent) is taken from each old
+  // entry at most once; entries past the 64th are never carried over
+  std::uint64_t carried = 0;
   for (long li = lo; li < hi; ++li) {
     const std::size_t i = std::size_t(li);
     auto& hist = wall_hist_[i];
@@ -626,7 +642,7 @@ void World::wall_forces_range(long lo, long hi, int tid, const WallPlaneScreen* 
       const Vec3& x = p_.x[i];
       const double r = p_.radius[i];
       bool reach = false;
-      for (int k = 0; k < nscr; ++k) reach |= !beyond(scr[k], x, r);
+      for (int k = 0; k < nscr; ++k) reach |= !screened_out(scr[k], x, r);
       if (!reach) continue;
     }
     const Vec3 xi = p_.x[i];
@@ -634,17 +650,34 @@ void World::wall_forces_range(long lo, long hi, int tid, const WallPlaneScreen* 
     const Kin& ki = kin[i];
     const Vec3 vi(ki.v[0], ki.v[1], ki.v[2]), wi(ki.w[0], ki.w[1], ki.w[2]);
     next.clear();
+    carried = 0;
     for (std::size_t wi_ = 0; wi_ < nw; ++wi_) {
       const Wall& wall = *walls_[wi_];
       if (!wall.enabled) continue;
-      if (planes[wi_].plane && beyond(planes[wi_], xi, ri)) continue;
+      if (screened_out(planes[wi_], xi, ri)) continue;
       pts.clear();
       wall.find_contacts(xi, ri, gap_, pts);
+      bool touches = false;
       for (const auto& c : pts) {
         WallContactState st{int(wi_), c.feature, {}};
         st.h.fill(0.0);
+        bool found = false;
         for (const auto& old : hist)
-          if (old.wall == int(wi_) && old.feature == c.feature) { st.h = old.h; break; }
+          if (old.wall == int(wi_) && old.feature == c.feature) { st.h = old.h; found = true; break; }
+        if (!found && planes[wi_].follows && stride) {
+          // A feature new to this grain: take over the springs of a contact on an adjacent
+          // feature of the same wall that has ended this step (one contact slid across an edge).
+          for (std::size_t k = 0; k < hist.size() && k < 64; ++k) {
+            const auto& old = hist[k];
+            if (old.wall != int(wi_) || (carried >> k & 1)) continue;
+            bool live = false;
+            for (const auto& c2 : pts) live |= c2.feature == old.feature;
+            if (live || !wall.features_adjacent(old.feature, c.feature)) continue;
+            st.h = old.h;
+            carried |= std::uint64_t(1) << k;
+            break;
+          }
+        }
         // the fast path's law (hertz_mindlin_law) on plain doubles: the wall as a body of
         // infinite radius and mass
         if (fast) {
@@ -668,6 +701,7 @@ void World::wall_forces_range(long lo, long hi, int tid, const WallPlaneScreen* 
           p_.f[i] += f;
           p_.t[i] += m - ri * n.cross(Vec3(ft[0], ft[1], ft[2]));
           ++p_.contacts[i];
+          touches = true;
           wf[wi_] -= f;
           wt[wi_] += (cp - wall.origin).cross(-f) - m;
           next.push_back(st);
@@ -690,11 +724,15 @@ void World::wall_forces_range(long lo, long hi, int tid, const WallPlaneScreen* 
         p_.f[i] += res.force;
         const Vec3 tq = -ri * g.n.cross(res.tangential);
         p_.t[i] += res.rolling_torque + tq;
-        if (g.overlap > 0) ++p_.contacts[i];
+        if (g.overlap > 0) {
+          ++p_.contacts[i];
+          touches = true;
+        }
         wf[wi_] -= res.force;
         wt[wi_] += (cp - wall.origin).cross(-res.force) - res.rolling_torque;
         if (stride) next.push_back(st);
       }
+      if (touches) ++wc[wi_];
     }
     if (!hist.empty() || !next.empty()) hist.swap(next);
   }
@@ -811,15 +849,26 @@ void World::compute_forces(bool kick, bool fused) {
   for (auto& w : walls_) {
     w->force.setZero();
     w->torque.setZero();
+    w->contacts = 0;
   }
   wall_f_.assign(std::size_t(T) * nw, Vec3::Zero());
   wall_t_.assign(std::size_t(T) * nw, Vec3::Zero());
+  wall_c_.assign(std::size_t(T) * nw, 0);
   std::vector<WallPlaneScreen> planes(nw);
-  for (std::size_t k = 0; k < nw; ++k)
+  for (std::size_t k = 0; k < nw; ++k) {
+    WallPlaneScreen& ps = planes[k];
+    Vec3 c;
+    double rad;
     if (const auto* pw = dynamic_cast<const PlaneWall*>(walls_[k].get())) {
-      planes[k] = {true, pw->point().x(), pw->point().y(), pw->point().z(),
-                   pw->normal().x(), pw->normal().y(), pw->normal().z()};
+      ps.plane = true;
+      ps.px = pw->point().x(), ps.py = pw->point().y(), ps.pz = pw->point().z();
+      ps.nx = pw->normal().x(), ps.ny = pw->normal().y(), ps.nz = pw->normal().z();
+    } else if (walls_[k]->bounding_sphere(c, rad)) {
+      ps.sphere = true;
+      ps.cx = c.x(), ps.cy = c.y(), ps.cz = c.z(), ps.radius = rad;
     }
+    ps.follows = walls_[k]->history_follows();
+  }
   const ContactModel& cm = model_;
   const bool fast = hertz_mindlin_fast_path(cm) && !need_k_lin_ && gap_ == 0;
   const int nmat = materials_.size();
@@ -944,6 +993,7 @@ void World::compute_forces(bool kick, bool fused) {
     for (std::size_t wi = 0; wi < nw; ++wi) {
       walls_[wi]->force += wall_f_[std::size_t(t) * nw + wi];
       walls_[wi]->torque += wall_t_[std::size_t(t) * nw + wi];
+      walls_[wi]->contacts += wall_c_[std::size_t(t) * nw + wi];
     }
   touching_ = touching;
   if (fused) ring_rows_ = ring_rows;
@@ -1061,6 +1111,7 @@ void World::step() {
   if (fuse) {
     for (auto& w : walls_) w->advance(dt);
     compute_forces(true, true);
+    for (auto& w : walls_) w->accumulate_impulse(dt);
     ++fused_steps_;
     time_ += dt;
     ++steps_;
@@ -1113,6 +1164,7 @@ void World::step() {
     kick_after_hooks();
   }
   if (bodies_) bodies_->second_half(p_, dt, settings_.gravity);
+  for (auto& w : walls_) w->accumulate_impulse(dt);
   time_ += dt;
   ++steps_;
   if (bodies_ || stability_flag_) check_stability();

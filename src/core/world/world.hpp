@@ -208,6 +208,10 @@ class World {
   struct WallPlaneScreen {  // a PlaneWall's plane, to skip far particles without a virtual call
     bool plane = false;
     double px = 0, py = 0, pz = 0, nx = 0, ny = 0, nz = 0;
+    // any other bounded wall: its bounding sphere (Wall::bounding_sphere), same purpose
+    bool sphere = false;
+    double cx = 0, cy = 0, cz = 0, radius = 0;
+    bool follows = false;  // Wall::history_follows(): carry history to adjacent features
   };
   // fast: the Hertz-Mindlin coefficients per material pair when the fast path applies (the same
   // law as the general kernel, written out), else null
@@ -250,6 +254,7 @@ class World {
   std::vector<HertzMindlinBatch> batches_;  // per thread, for pair_rows_batched
   std::uint64_t partition_builds_ = ~std::uint64_t(0);
   std::vector<Vec3> wall_f_, wall_t_;     // per thread x wall loads
+  std::vector<std::size_t> wall_c_;       // per thread x wall: grains touching
   std::uint64_t reorders_ = 0;
   std::vector<HertzMindlinCoeffs> fast_coeffs_;  // per material pair, for the Hertz-Mindlin fast path
   int stability_flag_ = 0;
