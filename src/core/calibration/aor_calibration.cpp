@@ -171,6 +171,12 @@ AorBatchRunner process_batch_runner(int max_processes) {
   };
 }
 
+AorBatchRunner campaign_batch_runner(const campaign::CampaignOptions& campaign) {
+  return [campaign](const std::vector<AorConfig>& configs, const AorBatchProgressFn& progress) {
+    return run_angle_of_repose_batch(configs, campaign, progress);
+  };
+}
+
 AorBatchRunner in_process_runner() {
   return [](const std::vector<AorConfig>& configs, const AorBatchProgressFn& progress) {
     std::vector<AorResult> out;
@@ -254,6 +260,11 @@ void AorCalibrationOptions::validate() const {
   }
   if (confirm && confirmation_runs < 1)
     throw std::invalid_argument("confirmation_runs: " + std::to_string(confirmation_runs) + " (needs >= 1)");
+  try {
+    campaign.validate();
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("campaign.") + e.what());
+  }
   try {
     base.validate();
   } catch (const std::invalid_argument& e) {
@@ -386,7 +397,7 @@ AorCalibrationResult run_aor_calibration(const AorCalibrationOptions& o, const A
     p.message = message;
     report(p);
   };
-  const AorBatchRunner runner = cb.runner ? cb.runner : process_batch_runner(2);
+  const AorBatchRunner runner = cb.runner ? cb.runner : campaign_batch_runner(o.campaign);
 
   // ---- target and design
   const AorTarget target = resolve_aor_target(o);

@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "calibration/design.hpp"
+#include "campaign/campaign.hpp"
 #include "calibration/inverse.hpp"
 #include "calibration/morris.hpp"
 #include "calibration/parameter_space.hpp"
@@ -40,6 +41,9 @@ using AorBatchRunner =
 
 // run_angle_of_repose_batch with up to max_processes child processes (the regolith_aor tool).
 AorBatchRunner process_batch_runner(int max_processes);
+// run_angle_of_repose_batch as one campaign: campaign.backend local (campaign.max_processes
+// processes) or slurm, in campaign.dir (resume, retries: campaign/campaign.hpp).
+AorBatchRunner campaign_batch_runner(const campaign::CampaignOptions& campaign);
 // run_angle_of_repose in this process, one config after the other.
 AorBatchRunner in_process_runner();
 
@@ -76,6 +80,15 @@ struct AorCalibrationOptions {
   std::string output_dir;
   std::string material_yaml;   // the calibrated material file (empty = not written)
   std::string material_name;   // empty = base.material.name
+  // Where the default runner (AorCalibrationCallbacks::runner empty) runs the simulations:
+  // backend local | slurm, max_processes (local, 2 by default), the Slurm settings, the campaign
+  // folder, resume and retries (campaign/campaign.hpp).
+  static campaign::CampaignOptions default_campaign() {
+    campaign::CampaignOptions c;
+    c.max_processes = 2;
+    return c;
+  }
+  campaign::CampaignOptions campaign = default_campaign();
 
   static StepwiseOptions default_stepwise() {
     StepwiseOptions s;
@@ -86,7 +99,8 @@ struct AorCalibrationOptions {
   // Throws std::invalid_argument naming the field: design, parameters (empty, parameters[i].name
   // unknown or empty or repeated, parameters[i].lo/.hi non-finite, lo > hi, a value the AorConfig
   // rejects, a parameter the contact model does not read), levels, runs, model, target_angle_deg,
-  // target_std_deg, confirmation_runs, recording_set (file missing). Does not read the set.
+  // target_std_deg, confirmation_runs, recording_set (file missing), campaign.<field>
+  // (CampaignOptions::validate). Does not read the set.
   void validate() const;
 };
 
@@ -147,7 +161,7 @@ struct AorCalibrationResult {
 };
 
 struct AorCalibrationCallbacks {
-  AorBatchRunner runner;           // empty = process_batch_runner(2)
+  AorBatchRunner runner;           // empty = campaign_batch_runner(options.campaign)
   CalibrationProgressFn progress;  // optional
   CalibrationRunFn on_run;         // optional
 };

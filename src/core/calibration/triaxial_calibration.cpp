@@ -106,6 +106,12 @@ TriaxialBatchRunner triaxial_process_runner(int max_processes) {
   };
 }
 
+TriaxialBatchRunner triaxial_campaign_runner(const campaign::CampaignOptions& campaign) {
+  return [campaign](const std::vector<TriaxialConfig>& configs, const TriaxialBatchProgressFn& progress) {
+    return run_triaxial_batch(configs, campaign, progress);
+  };
+}
+
 TriaxialBatchRunner triaxial_in_process_runner() {
   return [](const std::vector<TriaxialConfig>& configs, const TriaxialBatchProgressFn& progress) {
     std::vector<TriaxialResult> out;
@@ -183,6 +189,11 @@ void TriaxialCalibrationOptions::validate() const {
   if (!(std::isfinite(sample_scale) && sample_scale >= 0 && sample_scale <= 1))
     throw std::invalid_argument("sample_scale: " + number_text(sample_scale, 6) + " (needs [0, 1]; 0 = keep base's size)");
   if (max_processes < 0) throw std::invalid_argument("max_processes: negative (" + std::to_string(max_processes) + ")");
+  try {
+    campaign.validate();
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("campaign.") + e.what());
+  }
   if (recording_set.empty()) throw std::invalid_argument("recording_set: empty (a folder or manifest.yaml is needed)");
   {
     std::error_code ec;
@@ -306,7 +317,9 @@ TriaxialCalibrationResult calibrate_triaxial(const TriaxialCalibrationOptions& o
     std::lock_guard<std::mutex> lock(mu);
     progress(p);
   };
-  const TriaxialBatchRunner runner = o.runner ? o.runner : triaxial_process_runner(o.max_processes);
+  campaign::CampaignOptions where = o.campaign;
+  where.max_processes = o.max_processes;
+  const TriaxialBatchRunner runner = o.runner ? o.runner : triaxial_campaign_runner(where);
 
   // ---- targets and design
   const TriaxialTargets tg = resolve_triaxial_targets(o);

@@ -33,6 +33,7 @@
 #include <vector>
 
 #include "calibration/inverse.hpp"
+#include "campaign/campaign.hpp"
 #include "calibration/parameter_space.hpp"
 #include "protocols/triaxial.hpp"
 
@@ -44,6 +45,9 @@ using TriaxialBatchRunner =
     std::function<std::vector<TriaxialResult>(const std::vector<TriaxialConfig>&, const TriaxialBatchProgressFn&)>;
 // run_triaxial_batch: up to max_processes regolith_triaxial child processes (0 = number of CPUs).
 TriaxialBatchRunner triaxial_process_runner(int max_processes);
+// run_triaxial_batch as one campaign: campaign.backend local (campaign.max_processes processes)
+// or slurm, in campaign.dir (resume, retries: campaign/campaign.hpp).
+TriaxialBatchRunner triaxial_campaign_runner(const campaign::CampaignOptions& campaign);
 // run_triaxial in this process, one config after the other.
 TriaxialBatchRunner triaxial_in_process_runner();
 
@@ -66,13 +70,17 @@ struct TriaxialCalibrationOptions {
                                             // cheaper sample of the same H/D); 0 = keep the base's sample size
   std::string material_name;                // "" = base.material.name
   InverseOptions inverse;
-  TriaxialBatchRunner runner;               // empty = triaxial_process_runner(max_processes)
+  TriaxialBatchRunner runner;               // empty = triaxial_campaign_runner(campaign with max_processes)
+  // Where the default runner runs the simulations: backend local | slurm, the Slurm settings, the
+  // campaign folder, resume and retries (campaign/campaign.hpp). Its max_processes is ignored:
+  // max_processes above is the local back end's.
+  campaign::CampaignOptions campaign;
 
   // std::invalid_argument naming the field: design, parameters (empty; parameters[i] name empty,
   // unknown, repeated, a recording condition such as confining_stress, read by no chosen contact
   // sub-model; lo / hi not finite, lo >= hi, rejected by the config), levels, runs, model,
   // peak_tolerance, phi_tolerance_deg, sample_scale, max_processes, recording_set (empty or not
-  // found), base. Does not read the set.
+  // found), base, campaign.<field> (CampaignOptions::validate). Does not read the set.
   void validate() const;
 };
 

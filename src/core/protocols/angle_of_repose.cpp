@@ -652,10 +652,19 @@ std::string find_aor_tool(std::vector<std::string>* searched) {
 // ================================================================================== batches
 std::vector<AorResult> run_angle_of_repose_batch(const std::vector<AorConfig>& configs, int max_processes,
                                                  const AorBatchProgressFn& progress) {
+  campaign::CampaignOptions local;
+  local.max_processes = max_processes;
+  return run_angle_of_repose_batch(configs, local, progress);
+}
+
+std::vector<AorResult> run_angle_of_repose_batch(const std::vector<AorConfig>& configs,
+                                                 const campaign::CampaignOptions& campaign,
+                                                 const AorBatchProgressFn& progress) {
   ToolBatchSpec spec;
   spec.tool_name = "regolith_aor";
   spec.tool = find_aor_tool(&spec.searched);
-  spec.max_processes = max_processes;
+  spec.max_processes = campaign.max_processes;
+  spec.campaign = campaign;
   return run_tool_batch<AorResult, AorConfig, AorProgress>(configs, spec, parse_aor_progress_line, progress,
                                                           read_aor_result_yaml);
 }

@@ -19,6 +19,10 @@ namespace YAML {
 class Node;
 }
 
+namespace regolith::campaign {
+struct CampaignOptions;  // campaign/campaign.hpp
+}
+
 namespace regolith {
 
 struct AorConfig {
@@ -131,6 +135,11 @@ AorResult run_angle_of_repose(const AorConfig& config, const AorProgressFn& prog
 using AorBatchProgressFn = std::function<void(std::size_t run, const AorProgress&)>;
 std::vector<AorResult> run_angle_of_repose_batch(const std::vector<AorConfig>& configs,
                                                  int max_processes,
+                                                 const AorBatchProgressFn& progress = {});
+// The same batch as one campaign with the given back end (local processes or Slurm), folder,
+// resume and retries (campaign/campaign.hpp); campaign.max_processes is the local back end's.
+std::vector<AorResult> run_angle_of_repose_batch(const std::vector<AorConfig>& configs,
+                                                 const campaign::CampaignOptions& campaign,
                                                  const AorBatchProgressFn& progress = {});
 
 }  // namespace regolith

@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/stat.h>
 #include <sys/types.h>
 #include <sys/wait.h>
@@ -75,7 +76,7 @@ std::vector<std::string> build_environment(const std::vector<std::string>& extra
 
 // Starts one job; fills `r` (pipes, pid) and returns true, or fills `o` with the reason and
 // returns false.
-bool start_job(const ProcessJob& job, std::size_t index, Running& r, ProcessOutcome& o) {
+bool start_job(const ProcessJob& job, std::size_t index, Running& r, ProcessOutcome& o, bool die_with_parent) {
   if (job.argv.empty() || job.argv[0].empty()) {
     o.error = "empty command line";
     return false;
@@ -96,6 +97,7 @@ bool start_job(const ProcessJob& job, std::size_t index, Running& r, ProcessOutc
   if (::pipe2(out, O_CLOEXEC) != 0 || ::pipe2(err, O_CLOEXEC) != 0 || ::pipe2(st, O_CLOEXEC) != 0)
     return fail("pipe");
   const int devnull = ::open("/dev/null", O_RDONLY | O_CLOEXEC);
+  const pid_t parent = ::getpid();
   const pid_t pid = ::fork();
   if (pid < 0) {
     if (devnull >= 0) ::close(devnull);
@@ -104,6 +106,10 @@ bool start_job(const ProcessJob& job, std::size_t index, Running& r, ProcessOutc
   if (pid == 0) {
     // Child: only async-signal-safe calls from here to execve.
     ChildFailure f{2, 0};
+    if (die_with_parent) {
+      ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+      if (::getppid() != parent) ::_exit(127);  // the parent died before prctl
+    }
     if (devnull >= 0) ::dup2(devnull, 0);
     if (::dup2(out[1], 1) < 0 || ::dup2(err[1], 2) < 0) {
       f.err = errno;
@@ -213,6 +219,7 @@ std::string ProcessOutcome::describe() const {
     s = "exit code " + std::to_string(exit_code);
   }
   if (timed_out) s += ", timed out";
+  if (stopped) s += ", stopped";
   return s;
 }
 
@@ -244,11 +251,29 @@ std::vector<ProcessOutcome> run_process_batch(const std::vector<ProcessJob>& job
 
   try {
     while (next < jobs.size() || !running.empty()) {
+      if (options.should_stop && options.should_stop()) {
+        for (auto& r : running)
+          if (!r.reaped) {
+            outcomes[r.job].stopped = true;
+            outcomes[r.job].wall_time = seconds_since(r.start);
+          }
+        kill_all();
+        for (; next < jobs.size(); ++next) {
+          outcomes[next].stopped = true;
+          outcomes[next].error = "stopped before it started";
+        }
+        break;
+      }
       while (next < jobs.size() && int(running.size()) < max_p) {
         Running r;
         const auto t0 = Clock::now();
-        if (start_job(jobs[next], next, r, outcomes[next])) running.push_back(std::move(r));
-        else outcomes[next].wall_time = seconds_since(t0);
+        if (start_job(jobs[next], next, r, outcomes[next], options.die_with_parent)) {
+          running.push_back(std::move(r));
+          if (options.on_start) options.on_start(next, long(running.back().pid));
+        } else {
+          outcomes[next].wall_time = seconds_since(t0);
+          if (options.on_exit) options.on_exit(next, outcomes[next]);
+        }
         ++next;
       }
       if (running.empty()) continue;
@@ -304,6 +329,9 @@ std::vector<ProcessOutcome> run_process_batch(const std::vector<ProcessJob>& job
           }
         }
       }
+      if (options.on_exit)
+        for (const auto& r : running)
+          if (r.reaped && r.out.fd < 0 && r.err.fd < 0) options.on_exit(r.job, outcomes[r.job]);
       running.erase(std::remove_if(running.begin(), running.end(),
                                    [](const Running& r) { return r.reaped && r.out.fd < 0 && r.err.fd < 0; }),
                     running.end());

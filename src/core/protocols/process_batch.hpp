@@ -25,6 +25,7 @@ struct ProcessOutcome {
   int signal = 0;           // terminating signal, 0 when it exited
   bool timed_out = false;   // killed because it ran past ProcessBatchOptions::timeout_s
   std::string error;        // why it could not be started
+  bool stopped = false;     // killed (or never started) because ProcessBatchOptions::should_stop said so
   std::string stdout_tail;  // last tail_bytes of stdout
   std::string stderr_tail;  // last tail_bytes of stderr
   double wall_time = 0;     // s from start to exit
@@ -38,6 +39,17 @@ struct ProcessBatchOptions {
   int max_processes = 1;         // < 1: the number of online CPUs
   std::size_t tail_bytes = 4096;
   double timeout_s = 0;          // per job; 0 = none. On timeout: SIGTERM, then SIGKILL after 2 s
+  // Polled about every 50 ms; when it returns true every running child is killed (SIGKILL) and
+  // reaped, jobs not yet started are not started, and all of them come back with stopped = true.
+  std::function<bool()> should_stop;
+  // The children get SIGKILL when this process dies (prctl PR_SET_PDEATHSIG), so that a killed
+  // campaign leaves no orphan simulations writing into its folder.
+  bool die_with_parent = false;
+  // Called with (job index, process id) once a child has been exec'd.
+  std::function<void(std::size_t job, long pid)> on_start;
+  // Called with (job index, its outcome) as soon as a job is over (exited and its pipes read to
+  // the end, or failed to start); not for stopped jobs.
+  std::function<void(std::size_t job, const ProcessOutcome&)> on_exit;
 };
 
 // Called with (job index, line without the newline). A callback that throws makes the pool kill

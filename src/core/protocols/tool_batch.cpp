@@ -2,6 +2,7 @@
 
 #include <stdlib.h>
 
+#include <cctype>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
@@ -46,6 +47,34 @@ std::string describe_failure(std::size_t run, const std::string& tool_name, cons
   const std::string t = o.stderr_end(1500);
   if (!t.empty()) why += "\nstderr: " + t;
   return why;
+}
+
+std::string describe_failure(std::size_t run, const std::string& tool_name, const campaign::RunReport& rep,
+                             const std::string& read_error) {
+  std::string why = "run " + std::to_string(run) + ": " + tool_name + " " +
+                    (rep.reason.empty() ? rep.outcome.describe() : rep.reason);
+  if (!read_error.empty()) why += ": " + read_error;
+  const std::string t = rep.outcome.stderr_end(1500);
+  if (!t.empty()) why += "\nstderr: " + t;
+  return why;
+}
+
+std::string slurm_phase(const std::string& state) {
+  std::string p = "slurm_";
+  for (char ch : state) p += char(std::tolower(static_cast<unsigned char>(ch)));
+  return p;
+}
+
+std::string stopped_message(const std::string& tool_name, const campaign::CampaignResult& r) {
+  std::string m = tool_name + " campaign stopped: " + std::to_string(r.accepted()) + " of " +
+                  std::to_string(r.runs.size()) + " runs accepted";
+  if (r.temporary) return m + " (in a temporary folder, now removed: give a campaign folder to keep them)";
+  m += " in " + r.dir;
+  const auto miss = r.missing();
+  std::string ids;
+  for (std::size_t k = 0; k < miss.size() && k < 8; ++k) ids += (k ? ", " : "") + miss[k];
+  if (miss.size() > 8) ids += ", ...";
+  return m + " (missing: " + ids + "); resume it (--resume) to run only those";
 }
 
 bool file_exists(const std::string& path) {

@@ -1,16 +1,27 @@
 #pragma once
 // Runs a batch of protocol configurations, each in a process of its own (the protocol's command-
-// line tool, e.g. regolith_aor), at most max_processes at once: the configurations are validated
-// here (a bad one gets its error and no process), written to a temporary folder, run with
-// `TOOL CONFIG --result-file FILE --progress-lines --quiet [extra args]`, and their result files
-// read back. A run that fails says which run, how the tool ended and the tail of its stderr.
-// The folder is removed afterwards unless REGOLITH_KEEP_BATCH_FILES is set.
+// line tool, e.g. regolith_aor), as one campaign (campaign/campaign.hpp): the configurations are
+// validated here (a bad one gets its error and no process), the valid ones become the campaign's
+// runs (ids run_000, run_001, ... by configuration index) and are run by the campaign's back end
+// - local processes, at most max_processes at once (the default), or a Slurm job array - with
+// `TOOL CONFIG --result-file FILE --progress-lines --quiet [extra args]`; their accepted result
+// files are read back. A run that fails says which run, how the tool ended and the tail of its
+// stderr; a run killed by a signal (or by the scheduler) is re-run up to
+// campaign.max_attempts times first.
+// Campaign folder: spec.campaign.dir empty and local: a temporary folder, removed afterwards
+// unless REGOLITH_KEEP_BATCH_FILES is set. Otherwise the batch gets the sub-folder
+// <dir>/<tool_name>_<campaign hash> (on Slurm without a dir: in slurm.shared_dir), so that the
+// several batches of one calibration (design runs, confirmation) each have theirs and a resumed
+// calibration finds each batch's accepted results again. A stopped campaign throws
+// campaign::Stopped.
 #include <cstddef>
+#include <cstdio>
 #include <exception>
 #include <functional>
 #include <string>
 #include <vector>
 
+#include "campaign/campaign.hpp"
 #include "protocols/process_batch.hpp"
 
 namespace regolith {
@@ -20,7 +31,9 @@ struct ToolBatchSpec {
   std::string tool;                     // the executable's path; empty: not found
   std::vector<std::string> searched;    // where it was looked for (for the not-found message)
   std::vector<std::string> extra_args;  // after the common arguments
-  int max_processes = 1;
+  int max_processes = 1;                // local back end (wins over campaign.max_processes)
+  campaign::CampaignOptions campaign;   // back end, folder, resume, retries, Slurm settings
+  campaign::EventFn on_event;           // optional: every campaign event (states, retries, ...)
 };
 
 namespace tool_batch {
@@ -31,12 +44,21 @@ bool write_config(const std::string& path, const std::string& yaml, std::string*
 // "run I: TOOL <how it ended>[: read_error]\nstderr: <tail>"
 std::string describe_failure(std::size_t run, const std::string& tool_name, const ProcessOutcome& o,
                              const std::string& read_error);
+// The same from a campaign's report: its reason (how the last attempt ended, how many attempts).
+std::string describe_failure(std::size_t run, const std::string& tool_name, const campaign::RunReport& rep,
+                             const std::string& read_error);
+// "slurm_" + the state in lower case
+std::string slurm_phase(const std::string& state);
+// "TOOL campaign stopped: A of N runs accepted in DIR (missing: run_003, ...); resume it ..."
+std::string stopped_message(const std::string& tool_name, const campaign::CampaignResult& r);
 bool file_exists(const std::string& path);
 std::string not_found(const ToolBatchSpec& spec);
 }  // namespace tool_batch
 
 // Config: validate() (throws naming the key) and to_yaml(); Result: ok and error fields.
 // parse(line, progress) reads one --progress-lines line; read(path) reads a result file (throws).
+// Slurm's task states reach progress too, as a Progress whose phase is "slurm_<state>" (lower
+// case: slurm_pending, slurm_running, ...) and whose other fields are their defaults.
 template <class Result, class Config, class Progress>
 std::vector<Result> run_tool_batch(const std::vector<Config>& configs, const ToolBatchSpec& spec,
                                    bool (*parse)(const std::string&, Progress&),
@@ -49,11 +71,13 @@ std::vector<Result> run_tool_batch(const std::vector<Config>& configs, const Too
     return results;
   };
   if (spec.tool.empty()) return fail_all(tool_batch::not_found(spec));
-  std::string error;
-  const std::string tmp = tool_batch::make_folder(spec.tool_name, &error);
-  if (tmp.empty()) return fail_all(error);
-  std::vector<ProcessJob> jobs;
-  std::vector<std::size_t> job_run;  // job -> configuration index
+  campaign::Campaign c;
+  c.name = spec.tool_name;
+  c.tool = spec.tool;
+  c.tool_args = {"--progress-lines", "--quiet"};
+  c.tool_args.insert(c.tool_args.end(), spec.extra_args.begin(), spec.extra_args.end());
+  c.check_result = [read](const std::string& path) { (void)read(path); };
+  std::vector<std::size_t> run_config;  // campaign run -> configuration index
   for (std::size_t i = 0; i < configs.size(); ++i) {
     try {
       configs[i].validate();
@@ -61,50 +85,54 @@ std::vector<Result> run_tool_batch(const std::vector<Config>& configs, const Too
       results[i].error = e.what();
       continue;
     }
-    const std::string cfg = tmp + "/run_" + std::to_string(i) + ".yaml";
-    if (!tool_batch::write_config(cfg, configs[i].to_yaml(), &results[i].error)) continue;
-    ProcessJob j;
-    j.argv = {spec.tool, cfg, "--result-file", tmp + "/result_" + std::to_string(i) + ".yaml", "--progress-lines",
-              "--quiet"};
-    j.argv.insert(j.argv.end(), spec.extra_args.begin(), spec.extra_args.end());
-    jobs.push_back(std::move(j));
-    job_run.push_back(i);
+    char id[32];
+    std::snprintf(id, sizeof id, "run_%03zu", i);
+    c.runs.push_back({id, configs[i].to_yaml()});
+    run_config.push_back(i);
   }
-  ProcessBatchOptions opt;
+  if (c.runs.empty()) return results;
+  campaign::CampaignOptions opt = spec.campaign;
   opt.max_processes = spec.max_processes;
-  opt.tail_bytes = 8192;
-  auto on_line = [&](std::size_t job, const std::string& line) {
+  if (!opt.dir.empty()) opt.dir += "/" + spec.tool_name + "_" + c.hash();
+  auto on_event = [&](const campaign::Event& e) {
+    if (spec.on_event) spec.on_event(e);
+    if (!progress) return;
     Progress p;
-    if (progress && parse(line, p)) progress(job_run[job], p);
+    if (e.kind == campaign::Event::Kind::Line) {
+      if (parse(e.text, p)) progress(run_config[e.run], p);
+    } else if (e.kind == campaign::Event::Kind::State) {
+      p.phase = tool_batch::slurm_phase(e.text);
+      progress(run_config[e.run], p);
+    }
   };
-  std::vector<ProcessOutcome> outcomes;
+  campaign::CampaignResult cr;
   try {
-    outcomes = run_process_batch(jobs, opt, on_line);
-  } catch (...) {
-    tool_batch::remove_folder(tmp);
-    throw;
+    cr = campaign::run_campaign(c, opt, on_event);
+  } catch (const std::exception& e) {
+    return fail_all(spec.tool_name + " campaign: " + e.what());
   }
-  for (std::size_t j = 0; j < jobs.size(); ++j) {
-    const std::size_t i = job_run[j];
-    const ProcessOutcome& o = outcomes[j];
-    const std::string rf = tmp + "/result_" + std::to_string(i) + ".yaml";
+  if (cr.stopped) {
+    if (cr.temporary) tool_batch::remove_folder(cr.dir);
+    throw campaign::Stopped(tool_batch::stopped_message(spec.tool_name, cr));
+  }
+  for (std::size_t k = 0; k < c.runs.size(); ++k) {
+    const std::size_t i = run_config[k];
+    const campaign::RunReport& rep = cr.runs[k];
     Result r;
-    bool have = false;
-    if (o.started && tool_batch::file_exists(rf)) {
+    if (!rep.result_file.empty()) {
       try {
-        r = read(rf);
-        have = true;
+        r = read(rep.result_file);
       } catch (const std::exception& e) {
         r.error = e.what();
       }
     }
-    if (!have || !o.success()) {
+    if (!rep.accepted) {
       r.ok = false;
-      r.error = tool_batch::describe_failure(i, spec.tool_name, o, r.error);
+      r.error = tool_batch::describe_failure(i, spec.tool_name, rep, r.error);
     }
     results[i] = std::move(r);
   }
-  tool_batch::remove_folder(tmp);
+  if (cr.temporary) tool_batch::remove_folder(cr.dir);
   return results;
 }
 

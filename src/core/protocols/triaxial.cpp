@@ -592,11 +592,20 @@ std::string find_triaxial_tool(std::vector<std::string>* searched) {
 
 std::vector<TriaxialResult> run_triaxial_batch(const std::vector<TriaxialConfig>& configs, int max_processes,
                                                const TriaxialBatchProgressFn& progress) {
+  campaign::CampaignOptions local;
+  local.max_processes = max_processes;
+  return run_triaxial_batch(configs, local, progress);
+}
+
+std::vector<TriaxialResult> run_triaxial_batch(const std::vector<TriaxialConfig>& configs,
+                                               const campaign::CampaignOptions& campaign,
+                                               const TriaxialBatchProgressFn& progress) {
   ToolBatchSpec spec;
   spec.tool_name = "regolith_triaxial";
   spec.tool = find_triaxial_tool(&spec.searched);
   spec.extra_args = {"--single"};
-  spec.max_processes = max_processes;
+  spec.max_processes = campaign.max_processes;
+  spec.campaign = campaign;
   return run_tool_batch<TriaxialResult, TriaxialConfig, TriaxialProgress>(configs, spec, parse_triaxial_progress_line,
                                                                           progress, read_triaxial_result_yaml);
 }

@@ -41,6 +41,10 @@ namespace YAML {
 class Node;
 }
 
+namespace regolith::campaign {
+struct CampaignOptions;  // campaign/campaign.hpp
+}
+
 namespace regolith {
 
 struct TriaxialConfig {
@@ -179,6 +183,11 @@ std::string find_triaxial_tool(std::vector<std::string>* searched = nullptr);
 // tool, up to max_processes at once; results in config order.
 using TriaxialBatchProgressFn = std::function<void(std::size_t run, const TriaxialProgress&)>;
 std::vector<TriaxialResult> run_triaxial_batch(const std::vector<TriaxialConfig>& configs, int max_processes,
+                                               const TriaxialBatchProgressFn& progress = {});
+// The same batch as one campaign with the given back end (local processes or Slurm), folder,
+// resume and retries (campaign/campaign.hpp); campaign.max_processes is the local back end's.
+std::vector<TriaxialResult> run_triaxial_batch(const std::vector<TriaxialConfig>& configs,
+                                               const campaign::CampaignOptions& campaign,
                                                const TriaxialBatchProgressFn& progress = {});
 // The same configuration at several confining stresses.
 std::vector<TriaxialConfig> triaxial_configs_for_stresses(const TriaxialConfig& base,
