@@ -161,3 +161,11 @@ if(REGOLITH_WITH_ROS)
     endforeach()
   endif()
 endif()
+
+# ---- campaigns on Slurm (test/slurm, doc/campaigns.md): the script starts a single-node Slurm of
+# its own (munged, slurmctld, slurmd) and runs a small triaxial campaign on it and locally. A
+# missing Slurm fails the test (packages slurm-wlm munge, scripts/install_deps.sh).
+add_test(NAME slurm_campaign COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test/slurm/run_slurm_test.sh ${REGOLITH_BIN_DIR}
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(slurm_campaign PROPERTIES TIMEOUT 300 ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive")
+add_dependencies(regolith_tests regolith_triaxial)

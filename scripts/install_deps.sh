@@ -10,7 +10,8 @@ PKGS="catkin libroscpp-dev ros-message-generation ros-message-runtime libstd-msg
  librostest-dev python3-rostest python3-roslaunch python3-rosmaster python3-rosservice python3-rostopic
  python3-rosnode python3-rosparam librosbag-dev python3-rosbag rosout rosbash rospack-tools cmake g++
  libyaml-cpp-dev python3-matplotlib python3-numpy python3-yaml python3-scipy
- libnodeletlib-dev libnodelet-dev libnodeletlib-tools ros-robot-state-publisher rviz xvfb xauth imagemagick"
+ libnodeletlib-dev libnodelet-dev libnodeletlib-tools ros-robot-state-publisher rviz xvfb xauth imagemagick
+ slurm-wlm munge"
 missing=""
 for p in $PKGS; do dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"; done
 if [ -n "$missing" ]; then

@@ -23,6 +23,9 @@
 //   [--target-std S], --keep-method (the config's method wins over the recording's, e.g. seed
 //   000's lifted funnel for a recording that says "funnel"), --confirm-runs K (re-runs at the answer, default 1; 0 = none), --processes P;
 //   writes runs.csv, material.yaml, calibrated_aor.yaml and the runs under --out DIR.
+// --backend local|slurm, --campaign-dir DIR, --resume, --max-attempts N, --slurm-*: where and how
+//   the runs of --grid / --calibrate go (campaign/campaign_cli.hpp, doc/campaigns.md); SIGINT or
+//   SIGTERM stops such a campaign (exit 4), --resume with the same --campaign-dir goes on with it.
 // Exit status: 0 ok, 2 the run failed (result file says why), 1 bad command line or config;
 // a calibration exits 3 when its confirmed angle is not within the target's standard deviation.
 #include <unistd.h>
@@ -45,6 +48,7 @@
 #include <vector>
 
 #include "calibration/aor_calibration.hpp"
+#include "campaign/campaign_cli.hpp"
 #include "io/yaml_section.hpp"
 #include "protocols/angle_of_repose.hpp"
 
@@ -60,7 +64,8 @@ void usage(std::ostream& o) {
        "       regolith_aor [CONFIG.yaml] [--set ...] --calibrate name=lo:hi [--calibrate ...] [--design D]\n"
        "                    [--levels L] [--runs R] [--model M] (--recordings SET | --target-angle A [--target-std S])\n"
        "                    [--keep-method] [--confirm-runs K] [--processes P] --out DIR\n"
-       "named parameters for --set:";
+       "--grid and --calibrate runs are a campaign (doc/campaigns.md):\n"
+    << campaign::campaign_flags_usage() << "named parameters for --set:";
   for (const auto& n : AorConfig::parameter_names()) o << ' ' << n;
   o << "\nany other --set name is a config key by its YAML path (method=cylinder_lift, run.max_time=5)\n";
 }
@@ -79,6 +84,7 @@ struct Args {
   std::string design = "factorial", model = "auto", recordings;
   int levels = 0, runs = 0, confirm_runs = 1;
   bool keep_method = false;
+  campaign::CampaignOptions campaign;  // --backend, --campaign-dir, --resume, --slurm-*
   double target_angle = std::numeric_limits<double>::quiet_NaN(), target_std = std::numeric_limits<double>::quiet_NaN();
 };
 
@@ -156,13 +162,22 @@ int run_grid(const Args& a, const AorConfig& base) {
               << " particles), at most " << procs << " processes at once" << std::endl;
   std::vector<std::string> phase(cfgs.size());
   const auto t0 = std::chrono::steady_clock::now();
-  const std::vector<AorResult> res = run_angle_of_repose_batch(cfgs, procs, [&](std::size_t i, const AorProgress& p) {
-    if (a.quiet || p.phase == phase[i]) return;
-    phase[i] = p.phase;
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::printf("  [%7.1f s] run %zu: %s (t = %.3f s)\n", s, i, p.phase.c_str(), p.simulated_time);
-    std::fflush(stdout);
-  });
+  campaign::CampaignOptions where = a.campaign;
+  where.max_processes = procs;
+  where.stop = campaign::stop_on_signals();
+  std::vector<AorResult> res;
+  try {
+    res = run_angle_of_repose_batch(cfgs, where, [&](std::size_t i, const AorProgress& p) {
+      if (a.quiet || p.phase == phase[i]) return;
+      phase[i] = p.phase;
+      const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      std::printf("  [%7.1f s] run %zu: %s (t = %.3f s)\n", s, i, p.phase.c_str(), p.simulated_time);
+      std::fflush(stdout);
+    });
+  } catch (const campaign::Stopped& e) {
+    std::cerr << "regolith_aor: " << e.what() << "\n";
+    return campaign::kStoppedExitStatus;
+  }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::string head = "run";
   for (const auto& g : a.grids) head += "," + g.first;
@@ -227,8 +242,10 @@ int run_calibration(const Args& a, const AorConfig& base) {
   o.material_yaml = a.out + "/material.yaml";
   int procs = a.processes;
   if (procs < 1) procs = int(std::max(1L, ::sysconf(_SC_NPROCESSORS_ONLN)));
-  calibration::AorCalibrationCallbacks cb;
-  cb.runner = calibration::process_batch_runner(procs);
+  o.campaign = a.campaign;
+  o.campaign.max_processes = procs;
+  o.campaign.stop = campaign::stop_on_signals();
+  calibration::AorCalibrationCallbacks cb;  // runner: the campaign of o.campaign
   const auto t0 = std::chrono::steady_clock::now();
   auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
   std::map<std::string, std::string> last;  // run id -> its last printed phase
@@ -261,6 +278,9 @@ int run_calibration(const Args& a, const AorConfig& base) {
                 "within_target_std %d\ncampaign_wall_time_s %.1f\n",
                 r.r_squared, r.confirmed_angle_deg, r.target.value, r.target.std, r.within_target_std ? 1 : 0, elapsed());
     return r.within_target_std ? 0 : 3;
+  } catch (const campaign::Stopped& e) {
+    std::cerr << "regolith_aor: calibration stopped: " << e.what() << "\n";
+    return campaign::kStoppedExitStatus;
   } catch (const std::exception& e) {
     std::cerr << "regolith_aor: calibration failed: " << e.what() << "\n";
     return 2;
@@ -346,6 +366,7 @@ int main(int argc, char** argv) {
         a.quiet = true;
       } else if (s == "--print-config") {
         a.print_config = true;
+      } else if (campaign::parse_campaign_flag(argc, argv, i, a.campaign)) {
       } else if (!s.empty() && s[0] == '-') {
         throw std::invalid_argument("unknown option " + s);
       } else if (a.config.empty()) {

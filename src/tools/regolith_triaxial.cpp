@@ -27,7 +27,10 @@
 //   --material (and DIR/material.yaml, runs.csv, calibrated_triaxial.yaml, the confirmation runs
 //   with summary.csv / mohr.csv / comparison.csv and plots) and prints the comparison. Exit 0 when
 //   it ran (the printout says whether the peaks are within --tolerance, default 0.1), 2 when not.
-// Exit status: 0 all tests ok, 2 a test failed, 1 bad command line or config.
+// --backend local|slurm, --campaign-dir DIR, --resume, --max-attempts N, --slurm-*: where and how
+//   the runs of a batch or calibration go (campaign/campaign_cli.hpp, doc/campaigns.md); SIGINT or
+//   SIGTERM stops such a campaign (exit 4), --resume with the same --campaign-dir goes on with it.
+// Exit status: 0 all tests ok, 2 a test failed, 1 bad command line or config, 4 campaign stopped.
 #include <yaml-cpp/yaml.h>
 
 #include <chrono>
@@ -43,6 +46,7 @@
 #include <vector>
 
 #include "calibration/triaxial_calibration.hpp"
+#include "campaign/campaign_cli.hpp"
 #include "io/recordings.hpp"
 #include "io/yaml_section.hpp"
 #include "protocols/mohr_coulomb.hpp"
@@ -62,7 +66,9 @@ void usage(std::ostream& o) {
        "       regolith_triaxial [CONFIG.yaml] [--set ...] --calibrate --recordings SET --param name=lo:hi ...\n"
        "                         [--design factorial|lhs] [--levels L] [--runs N] [--design-seed S]\n"
        "                         [--sample-scale s] [--tolerance t] [--model auto|linear|quadratic]\n"
-       "                         [--no-confirm] [--material FILE] [--out DIR] [--processes N]\nnamed parameters:";
+       "                         [--no-confirm] [--material FILE] [--out DIR] [--processes N]\n"
+       "batches and calibrations run as a campaign (doc/campaigns.md):\n"
+    << campaign::campaign_flags_usage() << "named parameters:";
   for (const auto& n : TriaxialConfig::parameter_names()) o << ' ' << n;
   o << "\n";
 }
@@ -154,6 +160,7 @@ int main(int argc, char** argv) {
   bool calibrate = false;
   calibration::TriaxialCalibrationOptions cal;
   cal.max_processes = 1;
+  campaign::CampaignOptions camp;  // --backend, --campaign-dir, --resume, --slurm-*
   bool single = false, progress_lines = false, quiet = false, print_config = false, plot = true;
   try {
     for (int i = 1; i < argc; ++i) {
@@ -190,6 +197,8 @@ int main(int argc, char** argv) {
       else if (a == "--model") cal.model = value();
       else if (a == "--no-confirm") cal.confirm = false;
       else if (a == "--material") cal.material_yaml = value();
+      else if (campaign::parse_campaign_flag(argc, argv, i, camp)) {
+      }
       else if (a == "-h" || a == "--help") {
         usage(std::cout);
         return 0;
@@ -237,6 +246,7 @@ int main(int argc, char** argv) {
       cal.recording_set = recordings;
       cal.max_processes = processes;
       cal.output_dir = out;
+      cal.campaign = camp;
       cal.validate();
     }
     std::vector<double> stresses;
@@ -293,6 +303,7 @@ int main(int argc, char** argv) {
         const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         std::fprintf(stderr, "[%3.0f%%] %6.0f s %-8s %s\n", 100 * p.fraction_done, el, p.phase.c_str(), p.message.c_str());
       };
+      cal.campaign.stop = campaign::stop_on_signals();
       const calibration::TriaxialCalibrationResult r = calibration::calibrate_triaxial(cal, prog);
       std::cout << r.summary() << "\n";
       for (const auto& w : r.warnings) std::cerr << "  warning: " << w << "\n";
@@ -308,6 +319,9 @@ int main(int argc, char** argv) {
       }
       if (!r.material_yaml_path.empty()) std::cout << "material: " << r.material_yaml_path << "\n";
       return r.ok ? 0 : 2;
+    } catch (const campaign::Stopped& e) {
+      std::cerr << "regolith_triaxial --calibrate: " << e.what() << "\n";
+      return campaign::kStoppedExitStatus;
     } catch (const std::exception& e) {
       std::cerr << "regolith_triaxial --calibrate: " << e.what() << "\n";
       return 1;
@@ -339,7 +353,14 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "run %zu [%3.0f%%] %-11s eps_a = %6.4f  q = %9.1f Pa\n", i, 100 * p.fraction_done,
                    p.phase.c_str(), p.axial_strain, p.deviatoric_stress);
     };
-    results = run_triaxial_batch(cfgs, processes, prog);
+    camp.max_processes = processes;
+    camp.stop = campaign::stop_on_signals();
+    try {
+      results = run_triaxial_batch(cfgs, camp, prog);
+    } catch (const campaign::Stopped& e) {
+      std::cerr << "regolith_triaxial: " << e.what() << "\n";
+      return campaign::kStoppedExitStatus;
+    }
   }
   if (!result_file.empty()) {
     try {
