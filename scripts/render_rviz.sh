@@ -11,7 +11,9 @@
 #       WAIT_TOPIC (default /wheel_contact_node/steady_state, i.e. the rig's run is over) or WAIT
 #       seconds pass, then renders and stops everything it started
 #
-# RVIZ_CONFIG defaults to the package's rviz/wheel.rviz, SECONDS (rviz's time to draw) to 15.
+# RVIZ_CONFIG defaults to the package's rviz/wheel.rviz; SECONDS (the longest wait for rviz's window)
+# to 60; SETTLE (s of drawing after the window appears) to 8; SIZE (the virtual screen) to
+# 1280x800, the rviz configs' window. Needs xwininfo (x11-utils) besides rviz, xvfb, imagemagick.
 # Needs rviz, xvfb (xvfb-run), imagemagick; run after `source <build>/devel/setup.bash`.
 set -eo pipefail
 export PATH=/usr/bin:/bin:$PATH
@@ -19,10 +21,10 @@ export PATH=/usr/bin:/bin:$PATH
 out=${1:?usage: render_rviz.sh OUT.png [RVIZ_CONFIG] [SECONDS]}
 here=$(cd "$(dirname "$0")/.." && pwd)
 config=${2:-$here/rviz/wheel.rviz}
-draw=${3:-15}
+draw=${3:-60}
 size=${SIZE:-1280x800}
 [ -f "$config" ] || { echo "render_rviz.sh: rviz config '$config' not found" >&2; exit 2; }
-for tool in rviz xvfb-run import; do
+for tool in rviz xvfb-run import xwininfo; do
   command -v $tool >/dev/null || { echo "render_rviz.sh: '$tool' is not installed (rviz, xvfb, imagemagick)" >&2; exit 2; }
 done
 mkdir -p "$(dirname "$out")"
@@ -52,9 +54,11 @@ rostopic list >/dev/null 2>&1 || { echo "render_rviz.sh: no ROS master at $ROS_M
 
 # rviz and the screenshot in one X session: import reads the root window of xvfb-run's display.
 xvfb-run -a -s "-screen 0 ${size}x24" bash -c "
-  rviz -d '$config' >'$ROS_HOME/rviz.log' 2>&1 &
+  rviz -d '$config' -s '' >'$ROS_HOME/rviz.log' 2>&1 &
   rviz_pid=\$!
-  sleep $draw
+  # wait for rviz's main window (the title ends in RViz), then give it time to draw the topics
+  for _ in \$(seq $((draw * 5))); do xwininfo -root -tree 2>/dev/null | grep -q 'RViz' && break; sleep 0.2; done
+  sleep ${SETTLE:-8}
   import -window root '$out'
   kill -INT \$rviz_pid 2>/dev/null; sleep 1; kill -TERM \$rviz_pid 2>/dev/null; wait \$rviz_pid 2>/dev/null
   true
