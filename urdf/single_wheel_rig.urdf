@@ -33,6 +33,7 @@
     <origin xyz="0 0 0" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
     <limit lower="-0.20000000000000001" upper="0.20000000000000001" effort="0" velocity="1"/>
+    <dynamics damping="20"/>
   </joint>
   <link name="mount">
     <inertial>

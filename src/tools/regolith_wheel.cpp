@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "coupling/bullet_single_wheel_rig.hpp"
+#include "coupling/wong_reece.hpp"
 #include "io/vtk.hpp"
 #include "terrain/bed.hpp"
 #include "terrain/bed_description.hpp"
@@ -38,6 +39,7 @@ const char* kUsage =
     "         [--grousers N --grouser-height M --grouser-thickness M] [--wheel-mass KG] [--mount-mass KG]\n"
     "         [--period S] [--sink-time S] [--ramp-time S] [--drive-time S] [--steady-fraction F]\n"
     "         [--sample-interval S] [--vtk-every S (0: none)] [--threads N] [--out DIR]\n"
+    "         [--wong-reece K_C,K_PHI,N,C_PA,PHI_DEG,K_M]  (writes the Wong-Reece prediction beside the runs)\n"
     "       regolith_wheel --print-rig-urdf [--radius M] [--width M] [--wheel-mass KG] [--mount-mass KG]\n";
 
 double to_number(const std::string& key, const std::string& v) {
@@ -140,7 +142,7 @@ int main(int argc, char** argv) {
   static const char* known[] = {"bed", "slip", "sweep", "load", "gravity", "omega", "radius", "width", "grousers",
                                 "grouser-height", "grouser-thickness", "wheel-mass", "mount-mass", "period",
                                 "sink-time", "ramp-time", "drive-time", "steady-fraction", "sample-interval",
-                                "vtk-every", "threads", "out", "print-rig-urdf"};
+                                "vtk-every", "threads", "out", "print-rig-urdf", "wong-reece"};
   for (const auto& kv : a) {
     bool ok = false;
     for (const char* k : known) ok = ok || kv.first == k;
@@ -223,6 +225,37 @@ int main(int argc, char** argv) {
                   << fmt(probe->length()) << " m)" << std::endl;
         s.drive_time = t;
       }
+    }
+
+    if (a.count("wong-reece")) {
+      // The semi-empirical prediction for the same wheel and load, over the slips run and a grid.
+      const std::vector<double> p = list_of("wong-reece", a["wong-reece"]);
+      if (p.size() != 6) throw std::invalid_argument("--wong-reece: needs k_c,k_phi,n,c_pa,phi_deg,K_m (6 numbers)");
+      WongReeceSoil soil;
+      soil.k_c = p[0];
+      soil.k_phi = p[1];
+      soil.n = p[2];
+      soil.cohesion = p[3];
+      soil.friction_angle = p[4] * kPi / 180;
+      soil.shear_modulus = p[5];
+      const WongReeceWheel wheel{s.geometry.wheel_radius, s.geometry.wheel_width};
+      const double load = s.normal_load > 0 ? s.normal_load : (s.geometry.wheel_mass + s.geometry.mount_mass) * -s.gravity.z();
+      std::ofstream f(out + "/wong_reece.csv");
+      f << "slip,entry_angle_rad,sinkage_m,drawbar_pull_n,driving_torque_nm,normal_load_n,pull_coefficient\n";
+      f.precision(10);
+      for (int k = 0; k <= 18; ++k) {
+        const double sl = 0.05 * k;
+        WongReeceResult r;
+        try {
+          r = wong_reece_for_load(soil, wheel, load, sl);
+        } catch (const std::invalid_argument& e) {
+          std::cout << "Wong-Reece at slip " << fmt(sl) << ": " << e.what() << std::endl;
+          continue;
+        }
+        f << sl << ',' << r.entry_angle << ',' << r.sinkage << ',' << r.drawbar_pull << ',' << r.driving_torque << ','
+          << r.normal_load << ',' << r.pull_coefficient() << '\n';
+      }
+      std::cout << "Wong-Reece prediction (load " << fmt(load) << " N) in " << out << "/wong_reece.csv" << std::endl;
     }
 
     std::vector<RunResult> results;

@@ -435,6 +435,11 @@ void BulletRover::Impl::add_joint(const urdf::Joint& uj) {
     }
   }
   j.max_effort = j.info.max_effort > 0 ? j.info.max_effort : 1e9;
+  if (uj.dynamics) {
+    if (!(uj.dynamics->damping >= 0) || !std::isfinite(uj.dynamics->damping))
+      fail("joint '" + uj.name + "': <dynamics damping> must be >= 0");
+    j.info.damping = uj.dynamics->damping;
+  }
   btRigidBody& a = *links[j.info.parent_link].body;
   btRigidBody& b = *links[j.info.child_link].body;
   const Iso origin = iso(uj.parent_to_joint_origin_transform);
@@ -685,6 +690,24 @@ void BulletRover::step(double period) {
   for (long s = 0; s < n; ++s) {
     for (auto& l : m.links)
       if (l.mass > 0 && l.extra_force != Vec3::Zero()) l.body->applyCentralForce(bt(l.extra_force));
+    for (std::size_t jj = 0; jj < m.joints.size(); ++jj) {
+      const Impl::Joint& j = m.joints[jj];
+      if (!(j.info.damping > 0) || !j.constraint) continue;
+      const double v = joint_velocity(static_cast<int>(jj));
+      const Vec3 a = m.joint_axis_world(j);
+      btRigidBody& child = *m.links[j.info.child_link].body;
+      btRigidBody& parent = *m.links[j.info.parent_link].body;
+      if (j.info.kind == JointKind::kPrismatic) {
+        const Vec3 f = -j.info.damping * v * a;
+        const Vec3 p = m.joint_frame_world_b(j).translation();
+        child.applyForce(bt(f), bt(Vec3(p - eig(child.getCenterOfMassPosition()))));
+        if (parent.getInvMass() > 0) parent.applyForce(bt(Vec3(-f)), bt(Vec3(p - eig(parent.getCenterOfMassPosition()))));
+      } else {
+        const Vec3 t = -j.info.damping * v * a;
+        child.applyTorque(bt(t));
+        if (parent.getInvMass() > 0) parent.applyTorque(bt(Vec3(-t)));
+      }
+    }
     for (auto& w : m.wheels) {
       btRigidBody& b = *m.links[w.link].body;
       const Vec3 centre = (m.link_pose(w.link) * w.link_to_wheel).translation();

@@ -73,6 +73,8 @@ struct JointInfo {
   Vec3 axis = Vec3::UnitX();  // unit, in the child link frame (= the joint frame)
   double lower = 0, upper = 0;  // rad or m; lower > upper: no limits
   double max_effort = 0;        // N m or N, from <limit effort>; 0 there: unlimited
+  double damping = 0;           // N s/m or N m s/rad, from <dynamics damping>: a viscous force
+                                // -damping x joint velocity between child and parent
 };
 
 class BulletRover {

@@ -44,6 +44,7 @@ void RigGeometry::validate() const {
   require(positive(max_wheel_torque), "max_wheel_torque", "must be > 0 N m");
   require(positive(max_carriage_force), "max_carriage_force", "must be > 0 N");
   require(positive(vertical_travel), "vertical_travel", "must be > 0 m");
+  require(vertical_damping >= 0 && std::isfinite(vertical_damping), "vertical_damping", "must be >= 0 N s/m");
 }
 
 std::string single_wheel_rig_urdf(const RigGeometry& g) {
@@ -77,6 +78,7 @@ std::string single_wheel_rig_urdf(const RigGeometry& g) {
     << "    <origin xyz=\"0 0 0\" rpy=\"0 0 0\"/>\n    <axis xyz=\"0 0 1\"/>\n"
     << "    <limit lower=\"" << num(-g.vertical_travel) << "\" upper=\"" << num(g.vertical_travel)
     << "\" effort=\"0\" velocity=\"1\"/>\n"
+    << "    <dynamics damping=\"" << num(g.vertical_damping) << "\"/>\n"
     << "  </joint>\n"
     << "  <link name=\"mount\">\n"
     << "    <inertial>\n      <origin xyz=\"0 0 0\"/>\n      <mass value=\"" << num(g.mount_mass) << "\"/>\n"
@@ -130,12 +132,25 @@ SingleWheelRig::SingleWheelRig(WheelGround& ground, const RigSettings& s, const 
   const double surface0 = surface_under_wheel(surface_, Vec3(x0, 0, 0), Vec3::UnitY(), g.wheel_width);
   if (std::isnan(surface0))
     throw std::invalid_argument("single-wheel rig: start_x: " + num(x0) + " m is not over the bed's surface");
+  // Start clear of every grain: the lowest centre height at which the wheel's outline (radius
+  // `reach`) touches no cell of the initial height map under its footprint.
+  double centre0 = surface0 + reach;
+  for (int j = 0; j < surface_.ny; ++j) {
+    const double y = surface_.y0 + (j + 0.5) * surface_.resolution;
+    if (std::abs(y) > 0.5 * g.wheel_width + 0.5 * surface_.resolution) continue;
+    for (int i = 0; i < surface_.nx; ++i) {
+      const double dx = surface_.x0 + (i + 0.5) * surface_.resolution - x0;
+      const float h = surface_.at(i, j);
+      if (std::isnan(h) || std::abs(dx) >= reach) continue;
+      centre0 = std::max(centre0, double(h) + std::sqrt(reach * reach - dx * dx));
+    }
+  }
   RoverOptions o;
   o.wheel_links = {"wheel"};
   o.grousers = s_.grousers;
   o.gravity = s_.gravity;
   o.fixed_base = true;
-  o.base_position = Vec3(x0, 0, surface0 + reach + s_.start_gap);
+  o.base_position = Vec3(x0, 0, centre0 + s_.start_gap);
   o.max_internal_step = s_.coupling_period;
   rover_ = BulletRover::from_string(single_wheel_rig_urdf(g), o, "single_wheel_rig.urdf");
   carriage_ = rover_->joint_index("carriage_joint");

@@ -28,6 +28,9 @@ struct RigGeometry {
   double max_wheel_torque = 100;    // N m, the wheel motor's limit
   double max_carriage_force = 2000; // N, the carriage motor's limit
   double vertical_travel = 0.2;     // m, of the vertical joint below its start
+  // N s/m, a viscous damper on the vertical joint (<dynamics damping>): it settles the wheel's
+  // bounce on the grains; at a steady sinkage its mean force is nil, so the load is unchanged.
+  double vertical_damping = 20;
   void validate() const;            // throws std::invalid_argument naming the field
 };
 
@@ -44,7 +47,7 @@ struct RigSettings {
   double angular_velocity = 1.0;   // rad/s, commanded wheel speed (> 0 drives along +x)
   double coupling_period = 2e-4;   // s
   double start_x = 0;              // m, wheel centre's start along the bin; 0 = 1.5 r + grousers
-  double start_gap = 0.0;          // m, rim above the undisturbed surface at the start
+  double start_gap = 0.0;          // m, wheel above the highest grain under it at the start
   double sink_time = 0.1;          // s, the wheel settles under its load (held, not turning)
   double ramp_time = 0.05;         // s, omega and v ramp up together (slip held throughout)
   double drive_time = 1.0;         // s, at the commanded speeds after the ramp
