@@ -285,7 +285,29 @@ TEST(AorRun, TinyCylinderLiftFormsAPileAndStopsOnKineticEnergy) {
   EXPECT_FALSE(has_warning(r, "max_time"));
   EXPECT_GT(r.particles, 600u);  // nearly all on the plate
   EXPECT_GT(r.measurement.n_sides_fitted, 10);
-  EXPECT_DOUBLE_EQ(r.metrics.at("angle_of_repose_deg"), r.angle_deg);
+  // The angle against two quantities computed here from the measurement's own data: the mean of
+  // the fitted half-sections (its definition), and a plain least-squares line through the averaged
+  // surface profile inside the fit band (a different estimator: no Welsch weights, no per-section
+  // fits), which a real heap's slope must agree with to a few degrees.
+  double side_sum = 0;
+  for (double a : r.measurement.side_angles_deg) side_sum += a;
+  ASSERT_FALSE(r.measurement.side_angles_deg.empty());
+  EXPECT_NEAR(r.angle_deg, side_sum / double(r.measurement.side_angles_deg.size()), 1e-9);
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  int n = 0;
+  for (const auto& [radius, height] : r.measurement.profile) {
+    if (height < r.measurement.fit_z_min_m || height > r.measurement.fit_z_max_m) continue;
+    sx += radius;
+    sy += height;
+    sxx += radius * radius;
+    sxy += radius * height;
+    ++n;
+  }
+  ASSERT_GE(n, 3) << "too few profile bins in the fit band";
+  const double slope = (n * sxy - sx * sy) / (n * sxx - sx * sx);
+  const double profile_ols_deg = std::atan(-slope) * 180.0 / M_PI;
+  std::printf("  profile least squares: %.2f deg over %d bins\n", profile_ols_deg, n);
+  EXPECT_NEAR(profile_ols_deg, r.angle_deg, 5.0);
   EXPECT_GT(r.metrics.at("pile_height_m"), 0.01);
   for (const char* ph : {"fill", "settle", "discharge", "rest", "measure"}) EXPECT_TRUE(run.phases.count(ph)) << ph;
   EXPECT_TRUE(run.fraction_monotonic);
@@ -398,7 +420,8 @@ TEST(AorRun, AngleRisesWithFriction) {
 
 // ---------------------------------------------------------------------------- batches
 TEST(AorBatch, ProcessesReproduceInProcessRuns) {
-  if (find_aor_tool().empty()) GTEST_SKIP() << "regolith_aor is not built next to this test";
+  // The batch runs the regolith_aor tool, which the build puts beside this test: missing, it fails.
+  ASSERT_FALSE(find_aor_tool().empty()) << "regolith_aor is not built next to this test";
   const std::vector<AorConfig> cfgs = {tiny_cylinder(0.2, 0.3), tiny_cylinder(0.6, 0.3)};
   std::map<std::size_t, int> lines;
   std::map<std::size_t, std::string> last_phase;

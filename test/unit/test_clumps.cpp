@@ -433,7 +433,8 @@ TEST(ClumpShapes, FourClassesAreInscribedAndMatchTheDensity) {
   struct Case {
     Vec3 box;
     ShapeClass cls;
-    std::size_t n;  // the minimum found (regression)
+    std::size_t n;  // regression value: the sphere count found earlier (the checks are the class,
+                    // the inscription and the density below)
   };
   const Case cases[] = {{Vec3(1, 1, 1), ShapeClass::SphereLike, 4},
                         {Vec3(1.0, 1.1, 1.15), ShapeClass::SphereLike, 4},

@@ -175,7 +175,25 @@ TEST(Triaxial, SeedTwoTrendsOnATinySample) {
     ASSERT_GE(x.curve.size(), 10u) << n;
     EXPECT_GT(x.peak_deviatoric_stress, 0) << n;
   }
-  EXPECT_LT(by["pressure membrane"].servo_error_max, 1e-4) << "the membrane applies the pressure exactly";
+  // Bookkeeping check only: the membrane's lateral stress is the pressure it applies, so its servo
+  // error is zero by construction and says nothing about the physics.
+  EXPECT_LT(by["pressure membrane"].servo_error_max, 1e-4) << "the membrane reports the pressure it applies";
+  // Independent of that bookkeeping: the axial stress, read from the plate forces, must sit at the
+  // confining stress at the start of shear (the sample was consolidated isotropically under the
+  // membrane: q -> 0 as the axial strain -> 0), and the membrane sample must reach a peak of the
+  // same order as the rigid servo cylinder's on the same packing (a flexible boundary lets a shear
+  // band form and is not stronger than a rigid one; Cheung & O'Sullivan 2008).
+  {
+    const TriaxialResult& m = by["pressure membrane"];
+    ASSERT_FALSE(m.curve.empty());
+    const TriaxialPoint& first = m.curve.front();
+    EXPECT_LT(first.axial_strain, 0.01);
+    EXPECT_LT(first.sigma_axial, m.confining_stress + 0.5 * m.peak_deviatoric_stress)
+        << "the plates read far above the confining stress before the peak";
+    EXPECT_GT(first.sigma_axial, 0.8 * m.confining_stress) << "the plates do not feel the confinement";
+    EXPECT_LT(m.peak_deviatoric_stress, 1.25 * mid.peak_deviatoric_stress);
+    EXPECT_GT(m.peak_deviatoric_stress, 0.3 * mid.peak_deviatoric_stress);
+  }
   for (const auto& [n, x] : by)
     for (const auto& w : x.warnings)
       EXPECT_EQ(w.find("not in equilibrium"), std::string::npos) << n << ": " << w;
