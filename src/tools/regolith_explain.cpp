@@ -170,6 +170,7 @@ int main(int argc, char** argv) {
     o.recording_set = set;
     o.baseline_material = baseline;
     o.base = base;
+    o.overrides = named;  // material parameters of --set win over the baseline material's
     o.progress = progress;
     const AnalysisResult r = analyse_triaxial(o);
     write_report(r, o, out);

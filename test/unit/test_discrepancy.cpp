@@ -132,3 +132,30 @@ TEST(Discrepancy, MeasuredNoiseFromStdSeriesOrAssumption) {
   EXPECT_DOUBLE_EQ(t[0].measured_std.at("residual_deviatoric_stress_pa"), 0.05 * 15000);
   EXPECT_DOUBLE_EQ(t[0].config.confining_stress, 10000);
 }
+
+TEST(Discrepancy, BadBaselineMaterialIsNamed) {
+  const fs::path d = write_set("material", "material: x\nrecordings:\n"
+                                           "  - id: a\n    test: triaxial\n"
+                                           "    conditions: {confining_stress_pa: 10000, gravity_m_s2: 0}\n"
+                                           "    measured: {peak_deviatoric_stress_pa: 20000}\n");
+  AnalysisOptions o;
+  o.recording_set = d.string();
+  o.baseline_material = (d / "no_such_material.yaml").string();
+  try {
+    analyse_triaxial(o);
+    FAIL() << "no error";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("no_such_material.yaml"), std::string::npos) << e.what();
+  }
+  // a material file with a key missing: the file and the key are named
+  const fs::path m = d / "broken.yaml";
+  std::ofstream(m) << "material: {name: x, density: 2600, poisson_ratio: 0.3}\n";
+  o.baseline_material = m.string();
+  try {
+    analyse_triaxial(o);
+    FAIL() << "no error";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("broken.yaml"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("youngs_modulus"), std::string::npos) << e.what();
+  }
+}

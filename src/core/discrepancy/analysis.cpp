@@ -120,6 +120,14 @@ void Pipeline::load() {
     }
     res_.material = o_.baseline_material;
   }
+  for (const auto& [name, value] : o_.overrides) {
+    try {
+      base.set_parameter(name, value);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument("override " + name + " = " + number_text(value, 6) + ": " + e.what());
+    }
+    res_.approximations.push_back("the baseline's " + name + " is set to " + number_text(value, 4) + " for the simulations");
+  }
   targets_ = resolve_targets(set, base, o_.targets, &res_.notes);
   for (const TriaxialTarget& t : targets_) {
     res_.recording_ids.push_back(t.id);

@@ -41,6 +41,9 @@ struct AnalysisOptions {
   std::string recording_set;                      // folder or manifest.yaml
   std::string baseline_material;                  // material file (calibration::read_material_yaml); "" = base as is
   TriaxialConfig base;                            // protocol settings: sample, preparation, run control
+  // TriaxialConfig parameters set after the baseline material is applied (e.g. a softer
+  // youngs_modulus for a practical time step); the report lists them.
+  std::vector<std::pair<std::string, double>> overrides;
   std::vector<calibration::ParameterRange> free;  // baseline parameters to calibrate; empty = friction 0.1..1.0
   std::vector<std::string> candidates;            // library names; empty = the whole library
   TargetOptions targets;
