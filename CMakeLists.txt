@@ -149,6 +149,11 @@ endforeach()
 if(REGOLITH_WITH_ROS)
   find_package(rostest QUIET)
   file(GLOB REGOLITH_ROSTESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/ros/*.test)
+  if(REGOLITH_ROSTESTS AND NOT rostest_FOUND)
+    # The ROS tests are part of the suite: without rostest they would vanish from ctest unseen.
+    message(FATAL_ERROR "rostest not found, so test/ros/*.test cannot run; install librostest-dev "
+                        "python3-rostest (scripts/install_deps.sh)")
+  endif()
   if(rostest_FOUND)
     foreach(rt ${REGOLITH_ROSTESTS})
       get_filename_component(rt_name ${rt} NAME_WE)

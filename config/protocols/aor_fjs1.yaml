@@ -78,12 +78,15 @@ run:
 measure:
   num_sections: 36
   section_half_thickness_d50: 1.5
-  bin_width_d50: 1.0
-  # A 3000-sphere heap stands about 12 d50 high: seed 001's 10 d50 crops would leave no fit band.
-  # 3.5 d50 off the top and the bottom leave the middle third-plus of the slope, about what the
-  # calibration measured (its crops were reduced to 3.9 d50 automatically).
-  crop_top_d50: 3.5
-  crop_bottom_d50: 3.5
+  # A 3000-sphere heap stands about 11 d50 high: seed 001's 10 d50 crops would leave no fit band.
+  # 3 d50 off the top and the bottom leave the middle 45 % of the slope, and bins of half a
+  # diameter give every side about ten surface points there, so all 72 half-sections are fitted.
+  # With 1 d50 bins and 3.5 d50 crops, half the sides have fewer than min_points_per_side points
+  # and are skipped, and this heap reads 39.9 instead of 43.0 deg; the calibration's runs were
+  # measured with 1 d50 bins and crops reduced to 3.9 d50, a band at least as narrow.
+  bin_width_d50: 0.5
+  crop_top_d50: 3.0
+  crop_bottom_d50: 3.0
   min_fit_fraction: 0.3333333333333333
   welsch_c: 2.9846
   max_iterations: 50
