@@ -11,6 +11,7 @@
   <arg name="load" default="0"/>               <!-- N the ground carries; 0 = wheel + mount weight -->
   <arg name="gravity" default="earth"/>        <!-- earth | moon | mars: the bed's and Bullet's -->
   <arg name="bed" default="$(find regolith)/config/beds/default.yaml"/>  <!-- bed description -->
+  <arg name="bed_file" default=""/>            <!-- a saved bed (~save_bed): loaded instead of preparing -->
   <arg name="rviz" default="false"/>
   <arg name="in_process" default="false"/>     <!-- true: both nodes in one process -->
   <arg name="radius" default="0.05"/>          <!-- m -->
@@ -33,6 +34,8 @@
     <!-- the terrain node's parameters: under /terrain_node in both ways of running -->
     <rosparam command="load" ns="terrain_node" file="$(arg terrain_config)"/>
     <param name="terrain_node/bed/description" type="str" value="$(arg bed)"/>
+    <param name="terrain_node/bed/file" type="str" value="$(arg bed_file)"/>
+    <param name="terrain_node/startup" type="str" value="$(eval 'load' if arg('bed_file') != '' else 'create')"/>
     <param name="terrain_node/bed/gravity" type="str" value="$(arg gravity)"/>
     <param name="terrain_node/publish_clock" type="bool" value="false"/>
     <rosparam command="load" ns="wheel_contact_node" file="$(arg wheel_config)"/>

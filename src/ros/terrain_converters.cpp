@@ -248,11 +248,11 @@ visualization_msgs::Marker height_map_marker(const HeightMap& h, const std::vect
   return m;
 }
 
-visualization_msgs::MarkerArray walls_markers(const std::vector<std::unique_ptr<Wall>>& walls,
-                                              const std::vector<std::string>& skip, double resolution,
-                                              const std::string& frame_id, const ros::Time& stamp) {
+visualization_msgs::MarkerArray walls_markers(const std::vector<std::unique_ptr<Wall>>& walls, std::size_t count,
+                                              double resolution, const std::string& frame_id,
+                                              const ros::Time& stamp) {
   visualization_msgs::MarkerArray out;
-  for (std::size_t k = 0; k < walls.size(); ++k) {
+  for (std::size_t k = 0; k < std::min(count, walls.size()); ++k) {
     const Wall& w = *walls[k];
     visualization_msgs::Marker m;
     m.header.frame_id = frame_id;
@@ -264,8 +264,7 @@ visualization_msgs::MarkerArray walls_markers(const std::vector<std::unique_ptr<
     m.scale.x = m.scale.y = m.scale.z = 1;
     m.color.r = m.color.g = m.color.b = 0.6f;
     m.color.a = 0.35f;  // see-through: the bin's side walls must not hide the grains
-    const bool skipped = std::find(skip.begin(), skip.end(), w.name) != skip.end();
-    m.action = (skipped || !w.enabled) ? visualization_msgs::Marker::DELETE : visualization_msgs::Marker::ADD;
+    m.action = w.enabled ? visualization_msgs::Marker::ADD : visualization_msgs::Marker::DELETE;
     if (m.action == visualization_msgs::Marker::ADD) {
       const SurfaceMesh s = w.surface(resolution);
       for (const auto& t : s.triangles)
@@ -320,41 +319,113 @@ regolith::BodyStates to_msg(const std::vector<BodyState>& s, const std::vector<s
   return m;
 }
 
-regolith::BodyLoads to_msg(const std::vector<BodyLoad>& loads, const std::vector<std::string>& names,
-                           std::uint64_t step, double dem_time) {
+regolith::BodyLoads to_msg(const GroundStep& g, const std::vector<std::string>& names, std::uint64_t step) {
   regolith::BodyLoads m;
   m.header.stamp = ros::Time::now();
   m.step = step;
   m.names = names;
-  m.dem_time_s = dem_time;
-  m.ok = true;
-  if (!loads.empty()) {
-    m.duration_s = loads.front().duration;
-    m.substeps = uint32_t(loads.front().steps);
-  }
-  for (const BodyLoad& l : loads) {
+  m.duration_s = g.duration;
+  m.substeps = uint32_t(g.substeps);
+  m.dem_time_s = g.dem_time;
+  m.dem_wall_s = g.dem_wall_s;
+  m.ok = g.ok;
+  m.message = g.message;
+  for (const BodyLoad& l : g.loads) {
     geometry_msgs::Wrench w;
     w.force = to_vector3(l.force);
     w.torque = to_vector3(l.torque);
     m.wrenches.push_back(w);
     m.contacts.push_back(uint32_t(l.contacts));
   }
+  for (const ContactPatch& p : g.patches) {
+    m.patch_grains.push_back(uint32_t(p.grains));
+    m.patch_length_m.push_back(p.length);
+    m.patch_width_m.push_back(p.width);
+    m.entry_angle_rad.push_back(p.entry_angle);
+    m.exit_angle_rad.push_back(p.exit_angle);
+  }
   return m;
 }
 
-std::vector<BodyLoad> body_loads_from_msg(const regolith::BodyLoads& m) {
-  if (m.contacts.size() != m.wrenches.size())
-    throw std::invalid_argument("contacts: " + std::to_string(m.contacts.size()) + " for " +
-                                std::to_string(m.wrenches.size()) + " wrenches");
-  std::vector<BodyLoad> out(m.wrenches.size());
-  for (std::size_t i = 0; i < out.size(); ++i) {
-    out[i].force = from_vector3(m.wrenches[i].force);
-    out[i].torque = from_vector3(m.wrenches[i].torque);
-    out[i].duration = m.duration_s;
-    out[i].steps = m.substeps;
-    out[i].contacts = m.contacts[i];
+GroundStep ground_step_from_msg(const regolith::BodyLoads& m) {
+  const std::size_t n = m.wrenches.size();
+  auto check = [n](std::size_t k, const char* field) {
+    if (k != n)
+      throw std::invalid_argument(std::string(field) + ": " + std::to_string(k) + " for " + std::to_string(n) +
+                                  " wrenches");
+  };
+  check(m.contacts.size(), "contacts");
+  check(m.patch_grains.size(), "patch_grains");
+  check(m.patch_length_m.size(), "patch_length_m");
+  check(m.patch_width_m.size(), "patch_width_m");
+  check(m.entry_angle_rad.size(), "entry_angle_rad");
+  check(m.exit_angle_rad.size(), "exit_angle_rad");
+  GroundStep g;
+  g.duration = m.duration_s;
+  g.substeps = m.substeps;
+  g.dem_time = m.dem_time_s;
+  g.dem_wall_s = m.dem_wall_s;
+  g.ok = m.ok;
+  g.message = m.message;
+  g.loads.resize(n);
+  g.patches.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    g.loads[i].force = from_vector3(m.wrenches[i].force);
+    g.loads[i].torque = from_vector3(m.wrenches[i].torque);
+    g.loads[i].duration = m.duration_s;
+    g.loads[i].steps = m.substeps;
+    g.loads[i].contacts = m.contacts[i];
+    g.patches[i].grains = m.patch_grains[i];
+    g.patches[i].length = m.patch_length_m[i];
+    g.patches[i].width = m.patch_width_m[i];
+    g.patches[i].entry_angle = m.entry_angle_rad[i];
+    g.patches[i].exit_angle = m.exit_angle_rad[i];
   }
-  return out;
+  return g;
+}
+
+regolith::DrivenBodyShape to_msg(const WheelShape& w) {
+  regolith::DrivenBodyShape m;
+  m.name = w.link;
+  m.type = w.kind == WheelShape::Kind::kMesh ? "mesh" : "cylinder";
+  m.radius_m = w.radius;
+  m.width_m = w.width;
+  m.grousers = uint32_t(std::max(w.grousers.count, 0));
+  m.grouser_height_m = w.grousers.height;
+  m.grouser_thickness_m = w.grousers.thickness;
+  m.mesh_file = w.mesh_path;
+  m.mesh_scale = to_vector3(w.mesh_scale);
+  return m;
+}
+
+WheelShape wheel_shape_from_msg(const regolith::DrivenBodyShape& m, const std::string& where) {
+  WheelShape w;
+  w.link = m.name;
+  if (m.name.empty()) throw std::invalid_argument(where + ".name: empty");
+  if (m.type == "cylinder") w.kind = WheelShape::Kind::kCylinder;
+  else if (m.type == "mesh") w.kind = WheelShape::Kind::kMesh;
+  else throw std::invalid_argument(where + ".type: '" + m.type + "' is not cylinder or mesh");
+  if (!std::isfinite(m.radius_m) || m.radius_m <= 0)
+    throw std::invalid_argument(where + ".radius_m: " + std::to_string(m.radius_m) + " (needs > 0)");
+  if (!std::isfinite(m.width_m) || m.width_m <= 0)
+    throw std::invalid_argument(where + ".width_m: " + std::to_string(m.width_m) + " (needs > 0)");
+  if (!std::isfinite(m.grouser_height_m) || m.grouser_height_m < 0)
+    throw std::invalid_argument(where + ".grouser_height_m: needs a finite value >= 0");
+  if (!std::isfinite(m.grouser_thickness_m) || m.grouser_thickness_m < 0)
+    throw std::invalid_argument(where + ".grouser_thickness_m: needs a finite value >= 0");
+  w.radius = m.radius_m;
+  w.width = m.width_m;
+  w.grousers.count = int(m.grousers);
+  w.grousers.height = m.grouser_height_m;
+  w.grousers.thickness = m.grouser_thickness_m;
+  w.mesh_path = m.mesh_file;
+  w.mesh_scale = from_vector3(m.mesh_scale);
+  if (w.kind == WheelShape::Kind::kMesh) {
+    if (m.mesh_file.empty()) throw std::invalid_argument(where + ".mesh_file: empty for a mesh");
+    if (!finite(w.mesh_scale) || w.mesh_scale.minCoeff() <= 0)
+      throw std::invalid_argument(where + ".mesh_scale: needs three finite values > 0");
+  }
+  return w;
 }
 
 }  // namespace regolith::ros_interface

@@ -8,6 +8,7 @@
 #include <regolith/BedStatistics.h>
 #include <regolith/BodyLoads.h>
 #include <regolith/BodyStates.h>
+#include <regolith/DrivenBodyShape.h>
 #include <regolith/SurfaceHeightMap.h>
 #include <regolith/Progress.h>
 #include <sensor_msgs/PointCloud2.h>
@@ -20,7 +21,9 @@
 #include <vector>
 
 #include "base/particles.hpp"
+#include "coupling/bullet_rover.hpp"
 #include "coupling/driven_bodies.hpp"
+#include "coupling/wheel_metrics.hpp"
 #include "geometry/wall.hpp"
 #include "terrain/bed.hpp"
 
@@ -74,20 +77,36 @@ visualization_msgs::Marker height_map_marker(const HeightMap& h, const std::vect
 // Per cell of `now`: the initial surface under its centre minus its height now (> 0: a rut), NaN
 // where either is missing.
 std::vector<float> depth_below(const HeightMap& now, const HeightMap& initial);
-// The walls as TRIANGLE_LIST markers (namespace "walls", one id per wall in the world's order);
-// walls whose names are in `skip` (driven bodies) are left out. Curved walls are tessellated at
-// `resolution` m.
-visualization_msgs::MarkerArray walls_markers(const std::vector<std::unique_ptr<Wall>>& walls,
-                                              const std::vector<std::string>& skip, double resolution,
-                                              const std::string& frame_id, const ros::Time& stamp);
+// The first `count` walls (a bed's own: floor, sides, compaction plate) as TRIANGLE_LIST markers
+// (namespace "walls", one id per wall in the world's order; a disabled wall is a DELETE). Curved
+// walls are tessellated at `resolution` m.
+visualization_msgs::MarkerArray walls_markers(const std::vector<std::unique_ptr<Wall>>& walls, std::size_t count,
+                                              double resolution, const std::string& frame_id,
+                                              const ros::Time& stamp);
 
 // ---- the two-process coupling (BodyStates in, BodyLoads out)
 // Throws std::invalid_argument naming the field (poses: size, twists[2]: not finite, ...).
 std::vector<BodyState> body_states_from_msg(const regolith::BodyStates& m);
 regolith::BodyStates to_msg(const std::vector<BodyState>& s, const std::vector<std::string>& names,
                             std::uint64_t step, double period);
-regolith::BodyLoads to_msg(const std::vector<BodyLoad>& loads, const std::vector<std::string>& names,
-                           std::uint64_t step, double dem_time);
-std::vector<BodyLoad> body_loads_from_msg(const regolith::BodyLoads& m);
+// One coupling step's answer of the ground: what BodyLoads carries.
+struct GroundStep {
+  std::vector<BodyLoad> loads;         // per body, mean over the step
+  std::vector<ContactPatch> patches;   // per body, at the end of the step
+  double duration = 0;                 // s the means are over
+  std::size_t substeps = 0;
+  double dem_time = 0;                 // the bed world's clock after the step
+  double dem_wall_s = 0;               // wall time of the DEM advance
+  bool ok = true;
+  std::string message;
+};
+regolith::BodyLoads to_msg(const GroundStep& g, const std::vector<std::string>& names, std::uint64_t step);
+// Throws std::invalid_argument naming the field whose length does not match wrenches.
+GroundStep ground_step_from_msg(const regolith::BodyLoads& m);
+
+// A wheel's DEM boundary (coupling/bullet_rover.hpp WheelShape) <-> DrivenBodyShape. The message
+// side throws std::invalid_argument naming the field (bodies[1].type, bodies[0].radius_m, ...).
+regolith::DrivenBodyShape to_msg(const WheelShape& w);
+WheelShape wheel_shape_from_msg(const regolith::DrivenBodyShape& m, const std::string& where);
 
 }  // namespace regolith::ros_interface
