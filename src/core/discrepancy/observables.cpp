@@ -139,8 +139,7 @@ std::vector<TriaxialTarget> resolve_targets(const RecordingSet& set, const Triax
       if (r->has_condition("sample_diameter_m")) s.diameter = o.sample_scale * r->condition("sample_diameter_m");
       if (o.particle_scale > 0 && r->has_condition("particle_diameter_m")) {
         const double d = o.particle_scale * r->condition("particle_diameter_m");
-        const double mid = 0.5 * (s.d_min + s.d_max), w = (s.d_max - s.d_min) / (s.d_max + s.d_min);
-        (void)mid;
+        const double w = (s.d_max - s.d_min) / (s.d_max + s.d_min);  // keep the relative width
         s.d_min = d * (1 - w);
         s.d_max = d * (1 + w);
       }
@@ -235,7 +234,14 @@ std::vector<TriaxialTarget> resolve_targets(const RecordingSet& set, const Triax
     t.config = c;
     out.push_back(std::move(t));
   }
-  if (out.empty()) throw RecordingError(file, 0, "recordings", "no triaxial recording: nothing the triaxial analysis can compare");
+  if (out.empty()) {
+    std::string tests;
+    for (const Recording& r : set.recordings)
+      if (tests.find(r.test_name) == std::string::npos) tests += (tests.empty() ? "" : ", ") + r.test_name;
+    throw RecordingError(file, set.recordings.empty() ? 0 : set.recordings.front().line, "test",
+                         "no triaxial recording (the set holds: " + (tests.empty() ? std::string("none") : tests) +
+                             "); the mismatch analysis simulates triaxial recordings only");
+  }
   if (notes)
     for (const std::string& w : set.warnings) notes->push_back("recording set: " + w);
   return out;
