@@ -10,7 +10,7 @@
 # The runs are TINY triaxial tests (test/slurm/tiny_triaxial.yaml: a few hundred spheres, 0.5 %
 # axial strain, about a CPU second each), so the overhead is large against them; a production run
 # of minutes to hours hides it. Both back ends run two at a time (local: --processes 2; Slurm: a
-# node of $(nproc) CPUs, one CPU per task). Measured:
+# node of all the machine's CPUs, one CPU per task). Measured:
 #   - one run alone: local wall, Slurm wall (submission to accepted result): the latency a
 #     campaign pays once per round of submissions;
 #   - 49 runs (tiny_triaxial.yaml at 49 confining stresses): local wall, Slurm wall, and
@@ -31,13 +31,15 @@ slurm_local_start "$WORK" || { echo "$SLURM_LOCAL_ERROR" >&2; exit 1; }
 export OMP_NUM_THREADS=1
 
 now() { date +%s.%N; }
-timed() {  # timed NAME CMD...: runs it, prints the seconds
-  local t0 t1
+timed() {  # timed NAME CMD...: runs CMD, prints its seconds (empty when it failed)
+  local name=$1 t0 t1
+  shift
   t0=$(now)
-  "$@" >"$WORK/$1.log" 2>&1 || { echo "$* failed: $(tail -3 "$WORK/$1.log")" >&2; exit 1; }
+  "$@" >"$WORK/$name.log" 2>&1 || { echo "$name failed: $(tail -3 "$WORK/$name.log")" >&2; return 1; }
   t1=$(now)
   echo "$t1 - $t0" | bc -l
 }
+count() { ls "$1"/regolith_triaxial_*/results/run_*.yaml 2>/dev/null | wc -l; }
 run() {  # run NAME STRESSES [flags]
   local name=$1 stresses=$2
   shift 2
@@ -50,16 +52,17 @@ answer() {
 }
 
 {
-  echo "# bench/campaign_bench.sh, $(date -u '+%Y-%m-%d %H:%M UTC'), $(nproc) CPUs, load average $(cut -d' ' -f1-3 /proc/loadavg)"
+  echo "# bench/campaign_bench.sh, $(date -u '+%Y-%m-%d %H:%M UTC'), $(nproc --all) CPUs, load average $(cut -d' ' -f1-3 /proc/loadavg)"
   echo "# command: nice -n 10 bench/campaign_bench.sh $BIN_DIR"
   echo "# TINY runs (test/slurm/tiny_triaxial.yaml, about 1 CPU s each); two at a time on both back ends;"
   echo "# Slurm 22.05 single node started by the script (test/slurm/slurm_local.sh), poll interval 0.5 s"
-  one_local=$(timed one_local run one_local 10000 --processes 2)
-  one_slurm=$(timed one_slurm run one_slurm 10000 --backend slurm --slurm-poll 0.5)
+  one_local=$(timed one_local run one_local 10000 --processes 2) || exit 1
+  one_slurm=$(timed one_slurm run one_slurm 10000 --backend slurm --slurm-poll 0.5) || exit 1
   printf "one run:  local %.2f s, slurm %.2f s, slurm latency %.2f s\n" "$one_local" "$one_slurm" \
     "$(echo "$one_slurm - $one_local" | bc -l)"
-  many_local=$(timed many_local run many_local "$stresses49" --processes 2)
-  many_slurm=$(timed many_slurm run many_slurm "$stresses49" --backend slurm --slurm-poll 0.5)
+  many_local=$(timed many_local run many_local "$stresses49" --processes 2) || exit 1
+  many_slurm=$(timed many_slurm run many_slurm "$stresses49" --backend slurm --slurm-poll 0.5) || exit 1
+  [ "$(count "$WORK/many_local")" = 49 ] && [ "$(count "$WORK/many_slurm")" = 49 ] || { echo "not 49 results" >&2; exit 1; }
   printf "49 runs:  local %.1f s, slurm %.1f s, slurm overhead per run %.3f s (%.1f %%)\n" "$many_local" \
     "$many_slurm" "$(echo "($many_slurm - $many_local) / 49" | bc -l)" \
     "$(echo "100 * ($many_slurm - $many_local) / $many_local" | bc -l)"

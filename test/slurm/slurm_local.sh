@@ -52,7 +52,7 @@ SlurmUser=root
 SlurmdUser=root
 ReturnToService=2
 MinJobAge=600
-NodeName=$host CPUs=$(nproc) RealMemory=$mem State=UNKNOWN
+NodeName=$host CPUs=$(nproc --all) RealMemory=$mem State=UNKNOWN
 PartitionName=test Nodes=ALL Default=YES MaxTime=INFINITE State=UP
 EOF
   export SLURM_CONF="$work/slurm.conf"

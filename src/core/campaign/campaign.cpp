@@ -285,8 +285,15 @@ CampaignResult run_campaign(const Campaign& c, const CampaignOptions& o, const E
     return false;
   };
 
-  if (o.backend == "slurm") SlurmBackend(o).run(c, res.dir, todo, done, on_event);
-  else LocalBackend(o).run(c, res.dir, todo, done, on_event);
+  try {
+    if (o.backend == "slurm") SlurmBackend(o).run(c, res.dir, todo, done, on_event);
+    else LocalBackend(o).run(c, res.dir, todo, done, on_event);
+  } catch (...) {
+    // an event handler threw (e.g. a cancelled request): a temporary folder goes with it
+    std::error_code ec;
+    if (res.temporary && !std::getenv("REGOLITH_KEEP_BATCH_FILES")) fs::remove_all(res.dir, ec);
+    throw;
+  }
   res.stopped = o.stop && o.stop->load();
   for (std::size_t i : todo) {
     RunReport& rep = res.runs[i];

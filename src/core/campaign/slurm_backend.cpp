@@ -309,19 +309,8 @@ void SlurmBackend::run(const Campaign& c, const std::string& dir, const std::vec
     return true;
   };
 
-  submit();
-  std::map<std::string, std::string> queue;
-  while (!flying.empty() || !to_submit.empty()) {
-    for (double waited = 0; waited < st.poll_interval_s && !stopped(); waited += 0.1)
-      std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    if (stopped()) {
-      std::set<std::string> jobs;
-      for (const Task& t : flying) jobs.insert(t.job);
-      std::vector<std::string> args(jobs.begin(), jobs.end());
-      if (!args.empty()) run_command(st, "scancel", args);
-      return;
-    }
-    if (!poll_queue(queue)) continue;
+  auto poll_once = [&](std::map<std::string, std::string>& queue) {
+    if (!poll_queue(queue)) return;
     std::vector<Task> still;
     for (Task& t : flying) {
       const auto q = queue.find(t.job + "_" + std::to_string(t.run));
@@ -338,6 +327,35 @@ void SlurmBackend::run(const Campaign& c, const std::string& dir, const std::vec
     }
     flying.swap(still);
     submit();
+  };
+  auto cancel_flying = [&]() {
+    std::set<std::string> jobs;
+    for (const Task& t : flying) jobs.insert(t.job);
+    std::vector<std::string> args(jobs.begin(), jobs.end());
+    if (!args.empty()) run_command(st, "scancel", args);
+  };
+  try {
+    submit();
+  } catch (...) {
+    cancel_flying();
+    throw;
+  }
+  std::map<std::string, std::string> queue;
+  while (!flying.empty() || !to_submit.empty()) {
+    for (double waited = 0; waited < st.poll_interval_s && !stopped(); waited += 0.1)
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    if (stopped()) {
+      cancel_flying();
+      return;
+    }
+    try {
+      poll_once(queue);
+    } catch (...) {
+      // an event handler threw (a cancelled request) or sbatch refused a resubmission: the
+      // campaign's jobs do not outlive this runner's interest in them
+      cancel_flying();
+      throw;
+    }
   }
 }
 

@@ -13,7 +13,8 @@
 // <dir>/<tool_name>_<campaign hash> (on Slurm without a dir: in slurm.shared_dir), so that the
 // several batches of one calibration (design runs, confirmation) each have theirs and a resumed
 // calibration finds each batch's accepted results again. A stopped campaign throws
-// campaign::Stopped.
+// campaign::Stopped; a folder that cannot be used throws std::runtime_error; an exception thrown
+// by progress propagates (the children are killed first).
 #include <cstddef>
 #include <cstdio>
 #include <exception>
@@ -105,12 +106,9 @@ std::vector<Result> run_tool_batch(const std::vector<Config>& configs, const Too
       progress(run_config[e.run], p);
     }
   };
-  campaign::CampaignResult cr;
-  try {
-    cr = campaign::run_campaign(c, opt, on_event);
-  } catch (const std::exception& e) {
-    return fail_all(spec.tool_name + " campaign: " + e.what());
-  }
+  // Throws for a folder it cannot use (another campaign's, this one's without resume) and passes
+  // on what progress throws (a cancelled request), after killing the children.
+  const campaign::CampaignResult cr = campaign::run_campaign(c, opt, on_event);
   if (cr.stopped) {
     if (cr.temporary) tool_batch::remove_folder(cr.dir);
     throw campaign::Stopped(tool_batch::stopped_message(spec.tool_name, cr));
