@@ -329,8 +329,9 @@ TEST(AorMeasure, CsvOutputsAndPlotScript) {
   EXPECT_EQ(fit, 4u);
   EXPECT_EQ(surface, m.representative_points_pos.size() + m.representative_points_neg.size());
 
-  if (std::system("/usr/bin/python3 -c 'import matplotlib' >/dev/null 2>&1") != 0)
-    GTEST_SKIP() << "matplotlib not available: plot script not run";
+  // python3-matplotlib is a dependency of the package (scripts/install_deps.sh): missing, it fails.
+  ASSERT_EQ(std::system("/usr/bin/python3 -c 'import matplotlib' >/dev/null 2>&1"), 0)
+      << "python3 with matplotlib is needed for scripts/plot_aor_section.py (scripts/install_deps.sh installs it)";
   const std::string cmd = std::string("/usr/bin/python3 ") + REGOLITH_SOURCE_DIR + "/scripts/plot_aor_section.py " +
                           sec + " " + png;
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;

@@ -90,8 +90,9 @@ TEST(CalibrationSeed001, StepwiseRegressionMatchesEquation25) {
   EXPECT_TRUE(r.model.has_term("x1"));
   EXPECT_TRUE(r.model.has_term("x5"));
   EXPECT_TRUE(r.model.has_term("x1^2"));
-  // Observed with the defaults (p_enter 0.05, p_remove 0.10, hierarchical): the selected set is
-  // exactly eq. 25's {x1, x2, x3, x5, x1*x5, x1^2}, entering in the order x1, x5, x1^2, x2, x3,
+  // The selected set is eq. 25's own (the paper's reference). Observed with the defaults (p_enter
+  // 0.05, p_remove 0.10, hierarchical; the order and the coefficients below are not asserted):
+  // {x1, x2, x3, x5, x1*x5, x1^2}, entering in the order x1, x5, x1^2, x2, x3,
   // x1*x5, with R^2 = 0.858. Coefficients are close to, not equal to, eq. 25's:
   //   here   27.74 + 24.22 x1 + 8.72 x2 + 6.16 x3 + 6.09 x5 + 15.56 x1x5 - 18.34 x1^2
   //   eq. 25 30.1  + 22.1  x1 + 7.2  x2 + 5.9  x3 + 5.4  x5 + 13    x1x5 - 17.3  x1^2
@@ -122,10 +123,15 @@ TEST(CalibrationSeed001, Equation25FitsTable7OnlyWithFrictionUpTo0_8) {
     const Eigen::VectorXd res = y - eq25.predict_rows(t.columns_of(kColumns));
     return 1.0 - res.squaredNorm() / (y.array() - y.mean()).square().sum();
   };
+  // r2() is computed here from the paper's coefficients and its Table 7, not by the code under test.
   EXPECT_NEAR(r2(0.8), 0.841, 0.002);  // close to the paper's 0.86
   EXPECT_LT(r2(0.5), 0.0);             // Table 5's 0.5 would make eq. 25 worse than the mean
-  // Refitting eq. 25's terms by OLS gives the stepwise model above: same terms, R^2 0.858.
+  // Refitting eq. 25's terms by least squares can only fit Table 7 better than eq. 25's rounded
+  // coefficients (least squares minimises exactly that residual), and lands near the paper's 0.86.
   const ResponseModel refit = fit_response_model(table7_box(), t.columns_of(kColumns), y, terms, Coding::Unit, "AR");
+  EXPECT_GE(refit.statistics.r2, r2(0.8));
+  EXPECT_NEAR(refit.statistics.r2, 0.86, 0.005);
+  // Regression value (the code's own earlier output, kept to catch a change, not as a reference):
   EXPECT_NEAR(refit.statistics.r2, 0.8576, 0.0005);
 }
 
