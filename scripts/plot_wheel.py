@@ -37,7 +37,32 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("sweeps", nargs="+", help="folder[:label] of a regolith_wheel --sweep run")
     ap.add_argument("--out", required=True, help="PNG to write")
+    ap.add_argument("--table", help="also write a Markdown table of the steady values here")
     args = ap.parse_args()
+    if args.table:
+        rows = ["| gravity | slip (set) | slip (measured) | sinkage (mm) | DP (N) | DP/W | torque (N m) | load (N), set | contacts | entry / exit (deg) | Wong-Reece sinkage (mm), DP/W |",
+                "|---|---|---|---|---|---|---|---|---|---|---|"]
+        for spec in args.sweeps:
+            folder, _, label = spec.partition(":")
+            runs, wr = load_sweep(folder)
+            for r in runs:
+                w = r["normal_load_set_n"]
+                pred = ""
+                if wr:
+                    near = min(wr, key=lambda p: abs(p["slip"] - r["set_slip"]))
+                    if abs(near["slip"] - r["set_slip"]) < 1e-9:
+                        pred = f"{1e3 * near['sinkage_m']:.2f}, {near['pull_coefficient']:.3f}"
+                rows.append(
+                    f"| {label or folder} | {r['set_slip']:.2f} | {r['slip']['mean']:.3f} | "
+                    f"{1e3 * r['sinkage_m']['mean']:.2f} ± {1e3 * r['sinkage_m']['std']:.2f} | "
+                    f"{r['drawbar_pull_n']['mean']:.3f} ± {r['drawbar_pull_n']['std']:.3f} | "
+                    f"{r['drawbar_pull_n']['mean'] / w:.3f} ± {r['drawbar_pull_n']['std'] / w:.3f} | "
+                    f"{r['driving_torque_nm']['mean']:.4f} ± {r['driving_torque_nm']['std']:.4f} | "
+                    f"{r['normal_load_n']['mean']:.3f}, {w:.3f} | {r['contacts']['mean']:.1f} | "
+                    f"{r['entry_angle_rad']['mean'] * 57.29578:.1f} / {r['exit_angle_rad']['mean'] * 57.29578:.1f} | {pred} |")
+        with open(args.table, "w") as f:
+            f.write("\n".join(rows) + "\n")
+        print(f"wrote {args.table}")
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
