@@ -128,12 +128,12 @@ def plot_recordings(d):
                        label=r["id"])
         f = fits.get(r["id"])
         if f:
-            zz = [max(c["sinkage_m"]) * k / 100 for k in range(1, 101)]
+            zz = [f.get("fitted_to_sinkage_m", max(c["sinkage_m"])) * k / 100 for k in range(1, 101)]
             a.plot([1e3 * v for v in zz], [1e-3 * f["power_law_k"] * v ** f["power_law_n"] for v in zz], "-",
                    color=line.get_color(), lw=0.8)
     a.set_xlabel("sinkage z (mm)")
     a.set_ylabel("pressure p (kPa)")
-    a.set_title("recorded plate pushes and p = k z^n fits\n" + os.path.basename(folder), fontsize=10)
+    a.set_title("recorded plate pushes and p = k z^n fits (a falling curve: up to its first peak)\n" + os.path.basename(folder), fontsize=10)
     a.grid(True, alpha=0.3)
     a.legend(fontsize=7)
     fig.tight_layout()

@@ -162,7 +162,8 @@ int fit_recordings(const std::string& set_path, const std::string& out, bool plo
     e << YAML::Key << "start_depth_m" << YAML::Value << number_text(start);
     e << YAML::Key << "power_law_k" << YAML::Value << number_text(p.k);
     e << YAML::Key << "power_law_n" << YAML::Value << number_text(p.n);
-    e << YAML::Key << "r_squared" << YAML::Value << number_text(p.r_squared) << YAML::EndMap;
+    e << YAML::Key << "r_squared" << YAML::Value << number_text(p.r_squared);
+    e << YAML::Key << "fitted_to_sinkage_m" << YAML::Value << number_text(c.sinkage.back()) << YAML::EndMap;
     std::string state;
     if (r->has_condition("relative_density")) state = "relative_density " + number_text(r->condition("relative_density"));
     else if (r->text_conditions.count("soil")) state = r->text_conditions.at("soil");
@@ -292,7 +293,18 @@ int main(int argc, char** argv) {
       const auto eq = s.find('=');
       if (eq == std::string::npos) throw std::invalid_argument("--set '" + s + "': expected key.path=value");
       set_dotted_path(cfg, s.substr(0, eq), s.substr(eq + 1));
+      // the value as YAML (a list such as [0.01, 0.014] stays a list)
+      YAML::Node node = cfg;
+      std::stringstream path(s.substr(0, eq));
+      std::string part;
+      std::vector<std::string> parts;
+      while (std::getline(path, part, '.')) parts.push_back(part);
+      for (std::size_t k = 0; k + 1 < parts.size(); ++k) node.reset(node[parts[k]]);
+      node[parts.back()] = YAML::Load(s.substr(eq + 1));
     }
+    // the configuration is checked before the (slow) bed preparation
+    if (mode == "plate") PlateSinkageConfig::from_yaml(cfg, config_path);
+    else ShearTestConfig::from_yaml(cfg, config_path);
     fs::create_directories(out);
     write_command(out, argc, argv);
     std::unique_ptr<Bed> bed = open_bed(bed_path, gravity, quiet);

@@ -179,6 +179,9 @@ TEST(JanosiFit, FixedTauMaxAndSharedK) {
   for (double t : {1e4, 2e4, 4e4}) curves.push_back(janosi_curve(t, 1.5e-3, 0.004, rng));
   const JanosiFit s = fit_janosi_shared(curves);
   expect_rel(s.k, 1.5e-3, 0.02, "shared K");
+  EXPECT_GT(s.k_std_error, 0);  // well-scaled Jacobian: K's scale (mm) and tau's (kPa) differ by 1e7
+  EXPECT_LT(std::fabs(s.k - 1.5e-3), 4 * s.k_std_error);
+  EXPECT_GT(s.tau_max_std_error[2], 0);
   ASSERT_EQ(s.tau_max.size(), 3u);
   expect_rel(s.tau_max[0], 1e4, 0.02, "tau_max 0");
   expect_rel(s.tau_max[2], 4e4, 0.02, "tau_max 2");

@@ -202,17 +202,22 @@ BekkerFit fit_bekker(const std::vector<PressureSinkageCurve>& curves, const Bekk
   f.rms_pa = std::sqrt(s.sse / double(pts.size()));
 
   // Jacobian of the model at the optimum: d/dk_c = z^n / b, d/dk_phi = z^n, d/dn = k z^n ln z.
+  // k_c is scaled by the plate sizes' order (k_c / b is of the order of k_phi)
+  const double bmean = 0.5 * (bmin + bmax);
+  const double kscale = std::max({std::fabs(f.k_c), std::fabs(f.k_phi) * bmean, 1e-300});
+  const Eigen::Vector3d sc(kscale, std::max(std::fabs(f.k_phi), kscale / bmean), std::max(std::fabs(n), 1e-3));
   Eigen::Matrix3d jtj = Eigen::Matrix3d::Zero();
   for (const Point& q : pts) {
     const double zn = std::exp(n * q.lnz);
-    const Eigen::Vector3d g(zn * q.inv_b, zn, (f.k_c * q.inv_b + f.k_phi) * zn * q.lnz);
+    // columns in parameters relative to their scale (well-conditioned for the pivoting)
+    const Eigen::Vector3d g(zn * q.inv_b * sc(0), zn * sc(1), (f.k_c * q.inv_b + f.k_phi) * zn * q.lnz * sc(2));
     jtj += g * g.transpose();
   }
   if (pts.size() > 3) {
     const double s2 = s.sse / double(pts.size() - 3);
     Eigen::FullPivLU<Eigen::Matrix3d> lu(jtj);
     if (lu.isInvertible()) {
-      const Eigen::Matrix3d cov = s2 * lu.inverse();
+      const Eigen::Matrix3d cov = sc.asDiagonal() * (s2 * lu.inverse()) * sc.asDiagonal();
       f.k_c_std_error = std::sqrt(std::max(0.0, cov(0, 0)));
       f.k_phi_std_error = std::sqrt(std::max(0.0, cov(1, 1)));
       f.n_std_error = std::sqrt(std::max(0.0, cov(2, 2)));

@@ -132,13 +132,16 @@ JanosiFit fit(const std::vector<Pts>& curves, const JanosiFitOptions& opt) {
 
   // Jacobian: d/dK = -tau_max j / K^2 exp(-j/K); d/dtau_max_c = 1 - exp(-j/K) on curve c.
   const std::size_t m = r.tau_max_fixed ? 1 : 1 + curves.size();
+  const auto scale_tau = [&](std::size_t c) { return std::max(std::fabs(r.tau_max[c]), 1e-300); };
   Eigen::MatrixXd jtj = Eigen::MatrixXd::Zero(Eigen::Index(m), Eigen::Index(m));
   for (std::size_t c = 0; c < curves.size(); ++c)
     for (std::size_t i = 0; i < curves[c].j.size(); ++i) {
       const double j = curves[c].j[i], e = std::exp(-j / r.k);
+      // in parameters relative to their values (K / K*, tau_max / tau_max*): J^T J of well-scaled
+      // columns, so that the pivoting does not take it for singular
       Eigen::VectorXd gr = Eigen::VectorXd::Zero(Eigen::Index(m));
-      gr(0) = -r.tau_max[c] * j / (r.k * r.k) * e;
-      if (!r.tau_max_fixed) gr(Eigen::Index(1 + c)) = 1 - e;
+      gr(0) = -r.tau_max[c] * j / r.k * e;
+      if (!r.tau_max_fixed) gr(Eigen::Index(1 + c)) = (1 - e) * scale_tau(c);
       jtj += gr * gr.transpose();
     }
   r.tau_max_std_error.assign(curves.size(), 0.0);
@@ -147,10 +150,11 @@ JanosiFit fit(const std::vector<Pts>& curves, const JanosiFitOptions& opt) {
     Eigen::FullPivLU<Eigen::MatrixXd> lu(jtj);
     if (lu.isInvertible()) {
       const Eigen::MatrixXd cov = s2 * lu.inverse();
-      r.k_std_error = std::sqrt(std::max(0.0, cov(0, 0)));
+      r.k_std_error = r.k * std::sqrt(std::max(0.0, cov(0, 0)));
       if (!r.tau_max_fixed)
         for (std::size_t c = 0; c < curves.size(); ++c)
-          r.tau_max_std_error[c] = std::sqrt(std::max(0.0, cov(Eigen::Index(1 + c), Eigen::Index(1 + c))));
+          r.tau_max_std_error[c] =
+              scale_tau(c) * std::sqrt(std::max(0.0, cov(Eigen::Index(1 + c), Eigen::Index(1 + c))));
     } else {
       r.warnings.push_back("the Jacobian is singular at the optimum: no standard errors");
     }
