@@ -1,9 +1,9 @@
 #pragma once
 // terrain_node's terramechanics tests on the bed: ~run_plate_sinkage (regolith/RunPlateSinkage)
 // and ~run_shear (regolith/RunShear), results latched on ~plate_sinkage/result and
-// ~shear/result. The protocols (protocols/plate_sinkage.hpp, protocols/shear_test.hpp) are not
-// part of this build yet: both services answer success: false, "not available in this build",
-// after checking their request fields, so that a client sees the same errors it will see then.
+// ~shear/result, over protocols/plate_sinkage.hpp and protocols/shear_test.hpp. Request fields are
+// checked first (named in the message); the test then runs on the bed under the work lock (driven
+// bodies are detached), writes its files below ~output_root, and the bed is reset afterwards.
 #include <regolith/RunPlateSinkage.h>
 #include <regolith/RunShear.h>
 

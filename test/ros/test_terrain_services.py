@@ -6,7 +6,7 @@ Asserts, in this order (unittest runs the tests by name):
      prepared) with success: false and a message naming the field: a missing description file, a
      negative bin size, a missing material file, a malformed material file (named with its key), an
      unknown gravity, a missing bed file, a save path that is not .yaml, the plate-sinkage and shear
-     requests' fields; the two tests themselves answer "not available in this build"
+     requests' fields
   02 the start-up bed is published: ~bed_stats (latched) with a plausible porosity and density
      (grain mass / volume against the material density times 1 - porosity), ~initial_height_map
      whose own mean is the stats' surface mean, ~grains as PointCloud2 with depth and speed fields and
@@ -125,8 +125,6 @@ class TestTerrainServices(unittest.TestCase):
         self.refused(self.plate, RunPlateSinkageRequest(speed_m_s=float("nan")), "speed_m_s", limit=5)
         self.refused(self.plate, RunPlateSinkageRequest(config_file="/nonexistent.yaml"), "config_file", limit=5)
         self.refused(self.shear, RunShearRequest(normal_pressures_pa=[float("inf")]), "normal_pressures_pa[0]", limit=5)
-        self.refused(self.plate, RunPlateSinkageRequest(), "not available in this build", limit=5)
-        self.refused(self.shear, RunShearRequest(), "not available in this build", limit=5)
 
     def test_02_startup_bed_published(self):
         s = self.wait_stats()
