@@ -12,6 +12,7 @@
 #include <string>
 
 #include "base/particles.hpp"
+#include "geometry/wall.hpp"
 #include "terrain/bed.hpp"
 #include "test_bed_support.hpp"
 #include "world/world.hpp"
@@ -307,4 +308,30 @@ TEST(BedPreparation, AnotherSeedPacksAlikeAndProgressCoversEveryPhase) {
   EXPECT_NE(sa.particles, 0u);
   EXPECT_NEAR(sb.porosity / sa.porosity, 1.0, 0.05);
   EXPECT_NEAR(sb.bulk_density / sa.bulk_density, 1.0, 0.05);
+}
+
+TEST(BedPreparation, CompactionPressesToItsTargetAndParksThePlate) {
+  BedDescription d = micro_description();
+  d.compaction.enabled = true;
+  d.compaction.target_pressure = 1500;  // Pa: about six times the weight of the deposit per area
+  d.compaction.speed = 0.05;
+  d.compaction.max_time = 0.3;
+  std::vector<double> pressures;
+  const std::unique_ptr<Bed> bed = Bed::prepare(d, [&](const BedProgress& p) {
+    if (p.phase != "compaction") return;
+    const auto at = p.message.find("pressure ");
+    if (at != std::string::npos) pressures.push_back(std::stod(p.message.substr(at + 9)));
+  });
+  const BedStats s = bed->stats();
+  for (const auto& w : s.warnings) ADD_FAILURE() << w;
+  ASSERT_FALSE(pressures.empty());
+  EXPECT_GE(*std::max_element(pressures.begin(), pressures.end()), 1500.0);
+  const World& w = bed->world();
+  ASSERT_EQ(bed->bed_walls(), 6u);
+  const Wall& plate = *w.walls()[5];
+  EXPECT_EQ(plate.name, "compaction_plate");
+  EXPECT_FALSE(plate.enabled);
+  EXPECT_EQ(plate.velocity, Vec3::Zero());
+  // the compacted bed is at least as dense as the uncompacted one of the same seed
+  EXPECT_LE(s.core_porosity, micro_bed()->stats().core_porosity + 0.01);
 }

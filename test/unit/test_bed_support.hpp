@@ -1,6 +1,7 @@
 #pragma once
 // Small beds for the bed tests (test_bed*.cpp): config/beds/test_tiny.yaml shrunk further, so
 // that one preparation takes a second or two.
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -31,5 +32,16 @@ inline std::string temp_dir(const std::string& name) {
   std::filesystem::create_directories(p);
   return p.string();
 }
+
+// Removes this process's folders when the test binary ends.
+struct RemoveTempDirs : ::testing::Environment {
+  void TearDown() override {
+    const std::string prefix = "regolith_test_bed_" + std::to_string(::getpid()) + "_";
+    std::error_code ec;
+    for (const auto& e : std::filesystem::directory_iterator(std::filesystem::temp_directory_path(), ec))
+      if (e.path().filename().string().rfind(prefix, 0) == 0) std::filesystem::remove_all(e.path(), ec);
+  }
+};
+inline const ::testing::Environment* const kRemoveTempDirs = ::testing::AddGlobalTestEnvironment(new RemoveTempDirs);
 
 }  // namespace regolith::bed_test

@@ -75,6 +75,9 @@ void BedDescription::validate() const {
     positive(compaction.max_time, "compaction.max_time", "s");
   }
   non_negative(recycling.window_length, "recycling.window_length", "m");
+  if (recycling.window_length != 0 && std::fabs(recycling.window_length - length) > 1e-12 * length)
+    bad("recycling.window_length", "the window is the bin: 0 or bin.length");
+  non_negative(recycling.slab, "recycling.slab", "m");
   non_negative(recycling.behind, "recycling.behind", "m");
   non_negative(height_map_resolution, "height_map_resolution", "m");
 }
@@ -136,6 +139,7 @@ std::string BedDescription::to_yaml() const {
   e << YAML::Key << "recycling" << YAML::Value << YAML::BeginMap;
   e << YAML::Key << "enabled" << YAML::Value << recycling.enabled;
   e << YAML::Key << "window_length" << YAML::Value << number_text(recycling.window_length);
+  e << YAML::Key << "slab" << YAML::Value << number_text(recycling.slab);
   e << YAML::Key << "behind" << YAML::Value << number_text(recycling.behind);
   e << YAML::EndMap;
   e << YAML::Key << "height_map_resolution" << YAML::Value << number_text(height_map_resolution);
@@ -241,6 +245,7 @@ BedDescription parse_root(const YAML::Node& root, const std::string& name, const
     YamlSection s = top.sub("recycling");
     boolean(s, "enabled", d.recycling.enabled);
     s.num("window_length", d.recycling.window_length);
+    s.num("slab", d.recycling.slab);
     s.num("behind", d.recycling.behind);
     s.finish();
   }

@@ -41,9 +41,11 @@ struct LevellingSettings {
 };
 
 // The window that keeps a long drive's particle count bounded (terrain/bed_window.hpp).
+// The bin is the window; `enabled` tells a driver (a wheel run, the terrain node) to make one.
 struct RecyclingSettings {
   bool enabled = false;
-  double window_length = 0;  // m along x; 0 = the bin's length
+  double window_length = 0;  // m: the window is the bin, so 0 or bin.length (stated, checked)
+  double slab = 0;           // m moved per shift; 0 = a tenth of the bin, at least 3 largest grains
   double behind = 0;         // m of bed kept behind the followed point; 0 = a quarter window
 };
 

@@ -8,6 +8,8 @@
 #include <yaml-cpp/yaml.h>
 
 #include <atomic>
+#include <cmath>
+#include <limits>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -224,6 +226,7 @@ std::unique_ptr<Bed> Bed::load(const std::string& path) {
   Impl& b = *bed->impl_;
   const fs::path dir = fs::path(path).parent_path();
   std::string ckpt_file, ckpt_hash, mat_hash;
+  std::size_t saved_particles = 0;
   try {
     if (!root.IsMap()) throw std::invalid_argument(path + ": (top level): must be a map (a bed file)");
     YamlSection top(root, "", path);
@@ -263,6 +266,7 @@ std::unique_ptr<Bed> Bed::load(const std::string& path) {
       s.num("preparation_seconds", b.prepared.preparation_seconds);
       s.num("simulated_seconds", b.prepared.simulated_seconds);
       s.integer("inserted", b.prepared.inserted);
+      s.integer("particles", saved_particles);
       if (const YAML::Node wn = s.raw("warnings"); wn && wn.IsSequence())
         for (const auto& x : wn) b.prepared.warnings.push_back(x.Scalar());
       // the rest are measurements, recomputed from the grains
@@ -316,6 +320,31 @@ std::unique_ptr<Bed> Bed::load(const std::string& path) {
     restore_checkpoint(*b.world, ckpt, &extras);
   } catch (const CheckpointError& e) {
     throw std::invalid_argument(path + ": checkpoint: does not match the bed description: " + e.what());
+  }
+  // The checkpoint re-poses walls that moved (the window moves the end walls), so another bin's
+  // checkpoint would pass its checks: the bin itself must be the description's.
+  {
+    const World& w = *b.world;
+    auto plane_at = [&](const char* name) -> Vec3 {
+      for (std::size_t k = 0; k < b.bed_walls; ++k)
+        if (w.walls()[k]->name == name)
+          if (const auto* pw = dynamic_cast<const PlaneWall*>(w.walls()[k].get())) return pw->point();
+      return Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
+    };
+    const double tol = 1e-9 * (1 + b.desc.length + b.desc.width);
+    auto check = [&](double have, double want, const std::string& what) {
+      if (!(std::fabs(have - want) <= tol))
+        throw std::invalid_argument(path + ": checkpoint: does not match the bed description: its " + what + " is " +
+                                    number_text(have, 6) + " m, the description's " + number_text(want, 6) + " m");
+    };
+    check(plane_at("floor").z(), 0.0, "floor (floor z)");
+    check(plane_at("wall_y_min").y(), -0.5 * b.desc.width, "wall_y_min y (bin.width)");
+    check(plane_at("wall_y_max").y(), 0.5 * b.desc.width, "wall_y_max y (bin.width)");
+    check(plane_at("wall_x_max").x() - plane_at("wall_x_min").x(), b.desc.length,
+          "distance from wall_x_min to wall_x_max (bin.length)");
+    if (saved_particles && w.particles().size() != saved_particles)
+      throw std::invalid_argument(path + ": checkpoint: holds " + std::to_string(w.particles().size()) +
+                                  " grains, the bed file's stats.particles " + std::to_string(saved_particles));
   }
   if (extras["bed.format"] != kFormat)
     throw std::invalid_argument(path + ": checkpoint: '" + ckpt + "' is not a bed checkpoint (no " + kFormat + " extras)");

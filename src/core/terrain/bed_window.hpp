@@ -1,0 +1,65 @@
+#pragma once
+// A window over a long soil bin that follows a body driving along +x, so that the particle count
+// stays bounded however far the body travels.
+//
+// The bin of a prepared Bed is the window. When the followed point (a wheel's centre) lies more
+// than `behind` + one slab ahead of the rear wall, the window moves forward by one slab:
+//   1. the grains in the rear slab [x_min, x_min + slab) (by centre) are removed: the bed the
+//      body has already passed, rut included;
+//   2. both end walls (wall_x_min, wall_x_max) move forward by the slab;
+//   3. the template slab is inserted in the new space at the front, [x_max, x_max + slab): a copy
+//      of the bed's own front slab as it was when the window was made (the grains wholly inside
+//      [length - slab, length), with their velocities), translated. Make the window right after
+//      Bed::prepare, load or reset, before a body disturbs the bed.
+// What this changes physically: the ground behind the rear wall is gone, so the rut and whatever
+// it would still push back are cut off `behind` metres behind the body (keep it longer than the
+// disturbed zone behind a wheel, a few wheel radii); the front wall is `length - behind` ahead and
+// new ground appears there, never in front of the body's own disturbance as long as that is
+// shorter than the distance to the front wall; the inserted slab repeats one piece of the
+// prepared bed (its packing and surface) rather than a fresh pluviation, and its rear face, where
+// straddling grains were left out, is a thin looser seam with the grains before it, which
+// settles under gravity. Grains touching the moved end walls see a wall jump by one slab: the
+// rear one leaves with its grains, the front one moves away from grains that then lean on the
+// inserted slab. The world's time step and grains' material do not change.
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "base/types.hpp"
+
+namespace regolith {
+
+class Bed;
+
+class BedWindow {
+ public:
+  // slab: m moved per shift (0 = the description's recycling.slab, else a tenth of the bin
+  // length, at least 3 largest grain diameters);
+  // behind: m kept behind the followed point (0 = the description's recycling.behind, else a
+  // quarter of the bin length). Throws std::invalid_argument when the slab is not below half the
+  // bin length, or the template slab holds no grain.
+  explicit BedWindow(Bed& bed, double slab = 0, double behind = 0);
+
+  // Moves the window forward while x - x_min() > behind + slab; returns the slabs moved now.
+  int follow(double x);
+
+  double x_min() const { return x_min_; }  // rear wall, m
+  double x_max() const { return x_max_; }  // front wall, m
+  double slab() const { return slab_; }
+  double behind() const { return behind_; }
+  std::size_t shifts() const { return shifts_; }
+  std::size_t removed() const { return removed_; }    // grains removed from behind so far
+  std::size_t inserted() const { return inserted_; }  // grains inserted ahead so far
+  std::size_t template_grains() const { return tx_.size(); }
+
+ private:
+  Bed& bed_;
+  double slab_ = 0, behind_ = 0, x_min_ = 0, x_max_ = 0;
+  std::vector<Vec3> tx_;        // template positions, x relative to the slab's rear face
+  std::vector<double> tr_;      // template radii
+  std::vector<Vec3> tv_, tw_;   // template velocities and spins (as prepared: near rest)
+  std::uint64_t next_id_ = 0;   // grains inserted get new, unique ids (contact history keys)
+  std::size_t shifts_ = 0, removed_ = 0, inserted_ = 0;
+};
+
+}  // namespace regolith
