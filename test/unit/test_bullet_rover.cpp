@@ -298,3 +298,21 @@ TEST(BulletCoSimStandIn, RigRestsOnASpringGroundAndRepeatsBitForBit) {
     ASSERT_EQ(samples[k].normal_load, samples2[k].normal_load) << k;
   }
 }
+
+TEST(BulletRoverDynamics, JointDampingGivesTheTerminalSpeed) {
+  // The rig in the air: the vertical joint's damper (c = 20 N s/m) against the weight of mount
+  // and wheel (1 kg): terminal speed m g / c = 0.4905 m/s, reached as 1 - exp(-t c / m).
+  RigGeometry g;
+  RoverOptions o;
+  o.fixed_base = true;
+  o.max_internal_step = 2e-4;
+  o.gravity = Vec3(0, 0, -9.81);
+  auto r = BulletRover::from_string(single_wheel_rig_urdf(g), o);
+  const int sink = r->joint_index("sinkage_joint");
+  EXPECT_DOUBLE_EQ(r->joint(sink).damping, g.vertical_damping);
+  r->set_joint_velocity(r->joint_index("carriage_joint"), 0.0);
+  r->set_joint_velocity(r->joint_index("wheel_joint"), 0.0);
+  r->step(0.1);
+  const double m = g.mount_mass + g.wheel_mass, c = g.vertical_damping, v = m * 9.81 / c;
+  EXPECT_NEAR(r->joint_velocity(sink), -v * (1 - std::exp(-0.1 * c / m)), 0.01 * v);
+}
