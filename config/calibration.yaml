@@ -22,6 +22,17 @@ max_processes: 2           # parallel simulations of one calibration batch or of
 in_process: false          # true: simulate inside the node's process, one run after another
                            # (/run_aor, /run_triaxial and AoR calibrations)
 queue_timeout: 600         # s a long request waits for a running one before it is answered "busy"
+campaign:                  # where calibration batches and /run_triaxial tests run (doc/campaigns.md)
+  backend: local           # local (max_processes child processes) | slurm (one job array per batch)
+  dir: ""                  # campaign folder ("" = a temporary one, local only); with a dir a repeated
+                           # request goes on with the runs a lost one finished
+  max_attempts: 3          # per run: a killed, timed-out or preempted attempt is re-run
+  slurm_partition: ""      # sbatch --partition ("" = the cluster's default)
+  slurm_account: ""        # sbatch --account
+  slurm_time: ""           # sbatch --time per run, e.g. "01:00:00" ("" = the partition's)
+  slurm_cpus: 1            # sbatch --cpus-per-task (match the runs' threads)
+  slurm_max_concurrent: 0  # array throttle (0 = none)
+  slurm_shared_dir: ""     # a folder every node sees, for campaign folders when dir is ""
 
 # ---------------------------------------------------------------- simulations
 # The defaults of /run_aor and the base configuration of every /calibrate run: the protocol file

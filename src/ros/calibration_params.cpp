@@ -68,6 +68,31 @@ void read_list(const ParamSource& nh, const std::string& key, std::vector<T>& ou
   for (int i = 0; i < v.size(); ++i) out.push_back(convert(v[i], key + "[" + std::to_string(i) + "]"));
 }
 
+void read_campaign(const ParamSource& nh, CalibrationNodeSettings& s) {
+  campaign::CampaignOptions& c = s.campaign;
+  read_string(nh, "campaign/backend", c.backend);
+  if (c.backend != "local" && c.backend != "slurm")
+    throw std::invalid_argument(label("campaign/backend") + ": '" + c.backend + "' is not local or slurm");
+  read_string(nh, "campaign/dir", c.dir);
+  c.resume = !c.dir.empty();
+  long n = c.max_attempts;
+  read_int(nh, "campaign/max_attempts", n, 1);
+  c.max_attempts = int(n);
+  read_string(nh, "campaign/slurm_partition", c.slurm.partition);
+  read_string(nh, "campaign/slurm_account", c.slurm.account);
+  read_string(nh, "campaign/slurm_time", c.slurm.time_limit);
+  n = c.slurm.cpus_per_run;
+  read_int(nh, "campaign/slurm_cpus", n, 1);
+  c.slurm.cpus_per_run = int(n);
+  n = c.slurm.max_concurrent;
+  read_int(nh, "campaign/slurm_max_concurrent", n, 0);
+  c.slurm.max_concurrent = int(n);
+  read_string(nh, "campaign/slurm_shared_dir", c.slurm.shared_dir);
+  if (c.backend == "slurm" && c.dir.empty() && c.slurm.shared_dir.empty())
+    throw std::invalid_argument(label("campaign/backend") + ": slurm needs ~campaign/dir or ~campaign/slurm_shared_dir "
+                                "(a folder every node of the cluster sees)");
+}
+
 void read_aor(const ParamSource& nh, CalibrationNodeSettings& s) {
   AorConfig& c = s.calibration.base;
   read_string(nh, "aor/config_yaml", s.aor_config_yaml);
@@ -306,6 +331,8 @@ CalibrationNodeSettings load_settings(const ros::NodeHandle& private_nh) {
   if (!(s.queue_timeout >= 0)) throw std::invalid_argument(label("queue_timeout") + ": must be >= 0");
   read_aor(nh, s);
   read_calibration(nh, s);
+  read_campaign(nh, s);
+  s.campaign.max_processes = s.max_processes;
   read_triaxial(nh, s);
   // A parameter of the namespace that none of the readers above asked for is a typo or a stale
   // key: refuse to start, naming it.

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "calibration/aor_calibration.hpp"
+#include "campaign/campaign.hpp"
 #include "protocols/angle_of_repose.hpp"
 #include "protocols/triaxial.hpp"
 
@@ -41,6 +42,11 @@ struct CalibrationNodeSettings {
   int max_processes = 2;                // parallel children of a calibration batch
   bool in_process = false;              // true: simulate in the node's process, one run at a time
   double queue_timeout = 600;           // s a long request waits for a running one, then "busy"
+  // ~campaign/*: where calibration batches and /run_triaxial tests run unless in_process
+  // (campaign/campaign.hpp, doc/campaigns.md): backend local | slurm, dir, max_attempts and the
+  // slurm_* settings. With a dir, resume is on: a request repeated after a lost one keeps the
+  // runs that finished (the same campaign, so the same bits). Its max_processes is max_processes.
+  campaign::CampaignOptions campaign;
   // ---- simulations: the defaults of /run_aor and the base of every /calibrate run
   calibration::AorCalibrationOptions calibration;  // .base is the AoR config
   std::string aor_config_yaml;          // protocol file the base was read from ("" = built in)

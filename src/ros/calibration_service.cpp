@@ -61,7 +61,7 @@ void CalibrationService::calibrate_aor_locked(calibration::AorCalibrationOptions
   Throttle throttle(ctx_.progress_period());
   calibration::AorCalibrationCallbacks cb;
   cb.runner = settings_.in_process ? calibration::in_process_runner()
-                                   : calibration::process_batch_runner(settings_.max_processes);
+                                   : calibration::campaign_batch_runner(settings_.campaign);
   cb.progress = [&](const calibration::CalibrationProgress& p) {
     ctx_.check_cancel();
     const bool milestone = p.phase != "run" && p.phase != "confirm";

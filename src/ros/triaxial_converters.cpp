@@ -328,7 +328,7 @@ calibration::TriaxialCalibrationOptions triaxial_calibration_from_request(const 
   o.confirm = !req.skip_confirmation;
   o.max_processes = s.max_processes;
   o.runner = s.in_process ? calibration::triaxial_in_process_runner()
-                          : calibration::triaxial_process_runner(s.max_processes);
+                          : calibration::triaxial_campaign_runner(s.campaign);
   o.material_yaml = req.output_material;
   o.sample_scale = s.triaxial.calibration_sample_scale;
   try {

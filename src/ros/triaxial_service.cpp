@@ -107,7 +107,7 @@ void TriaxialService::run_locked(const TriaxialPlan& plan, const std::vector<std
         }));
     } else {
       // Separate processes of regolith_triaxial: a crash or a runaway test cannot take the node down.
-      results = run_triaxial_batch(configs, settings_.max_processes, [&](std::size_t i, const TriaxialProgress& p) {
+      results = run_triaxial_batch(configs, settings_.campaign, [&](std::size_t i, const TriaxialProgress& p) {
         ctx_.check_cancel();
         progress.report(i, p);
       });
