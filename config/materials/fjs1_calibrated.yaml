@@ -2,7 +2,7 @@
 # in config/beds/). Provenance: the factorial calibration of bench/results/fjs1_aor/ (README.md
 # there has the command and the campaign), `regolith_aor --calibrate friction=0.5:0.9
 # --calibrate rolling_friction=0.4:0.7 --levels 3 --model quadratic --recordings
-# shared/recordings/fjs1-aor`, against the FJS-1 angle of repose 40.9 +- 1.17 deg at 1 g;
+# data/recordings/fjs1-aor`, against the FJS-1 angle of repose 40.9 +- 1.17 deg at 1 g;
 # confirmed at 40.25 deg. Below this comment is that run's material.yaml (its one-line header
 # replaced by this one) with three edits: material.name is "fjs1" (the campaign inherited
 # "jsc1a" from its JSC-1A base test), and the campaign machine's absolute paths in
@@ -60,7 +60,7 @@ calibration:
     rolling_friction: {value: 0.65201915814506373, lower: 0.5936911941287798, upper: 0.69999345635103927, range: [0.40000000000000002, 0.69999999999999996]}
   target_angle_deg: 40.899999999999999
   target_std_deg: 1.1699999999999999
-  target_source: ../shared/recordings/fjs1-aor/manifest.yaml#aor-1g
+  target_source: data/recordings/fjs1-aor/manifest.yaml#aor-1g
   response_model:
     kind: quadratic
     equation: AoR = 38.8426 + 1.18275*x1 + 2.38662*x2 - 1.78314*x1^2 + 0.872007*x2^2 - 0.883561*x1*x2

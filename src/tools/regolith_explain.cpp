@@ -7,7 +7,7 @@
 //   regolith_explain --generate DIR --mechanism none|NAME [--strength p] [--confining P1,P2,...]
 //                    [--noise r] [--noise-seed s] [--key FILE] [--config ...] [--set ...] [--processes n]
 //
-// SET: a recording-set folder or manifest (shared/recordings/FORMAT.md); its triaxial recordings
+// SET: a recording-set folder or manifest (data/recordings/FORMAT.md); its triaxial recordings
 //   are simulated at their own conditions. MATERIAL: a material file (read_material_yaml: material,
 //   contact, particle_particle, particle_wall); its physics replaces the protocol configuration's.
 // --config / --set: the triaxial protocol's settings (sample, preparation, shear, run control;

@@ -7,7 +7,7 @@
 // --bed takes a bed description (prepared here, then saved to <out>/bed/bed.yaml) or a saved bed
 // (Bed::save). Each slip runs on the bed as prepared (loaded afresh). Writes per slip a CSV time
 // series and a YAML of the steady means (std over the steady window), VTK frames of grains and
-// wheel, and for a sweep a recording set of single_wheel recordings (shared/recordings/FORMAT.md).
+// wheel, and for a sweep a recording set of single_wheel recordings (data/recordings/FORMAT.md).
 #include <yaml-cpp/yaml.h>
 
 #include <chrono>
