@@ -223,9 +223,6 @@ ShearTestResult run_shear_test(SoilBin bin, const ShearTestConfig& c, const Shea
     const double side = c.side > 0 ? c.side : 0.8 * std::min(bin.x_max - bin.x_min, bin.y_max - bin.y_min);
     const double max_disp = c.max_displacement > 0 ? c.max_displacement : 0.1 * side;
     const double flange = c.flange > 0 ? c.flange : max_disp + 2 * dmax;
-    if (side + 2 * flange > std::min(bin.x_max - bin.x_min, bin.y_max - bin.y_min) + 1e-12 && c.side > 0)
-      res.warnings.push_back("box.side + 2 flange exceeds the bin: the flanges reach past the bin walls (no effect: "
-                             "the grains outside the box are removed)");
     if (side > std::min(bin.x_max - bin.x_min, bin.y_max - bin.y_min))
       throw std::invalid_argument("box.side: " + num(side) + " m does not fit the bin");
     if (side < 8 * dmax)
@@ -392,7 +389,6 @@ ShearTestResult run_shear_test(SoilBin bin, const ShearTestConfig& c, const Shea
       res.runs.push_back(std::move(run));
       remove_walls_from(w, keep);
       keep = none;
-      (void)t_begin;
     }
     res.simulated_time = w.time() - t_begin;
     // fits over the normal stresses
