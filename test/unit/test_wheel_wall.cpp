@@ -23,15 +23,15 @@ std::vector<WallContactPoint> touch(const Wall& w, const Vec3& c, double r, doub
   return out;
 }
 
-WheelShape plain(double R = 0.1, double W = 0.05) {
-  WheelShape s;
+WheelWallShape plain(double R = 0.1, double W = 0.05) {
+  WheelWallShape s;
   s.radius = R;
   s.width = W;
   return s;
 }
 
-WheelShape grousered() {
-  WheelShape s = plain();
+WheelWallShape grousered() {
+  WheelWallShape s = plain();
   s.grousers = 4;  // at 0, 90, 180, 270 deg about +y from +x
   s.grouser_height = 0.01;
   s.grouser_thickness = 0.004;
@@ -139,7 +139,7 @@ TEST(WheelWall, PoseMovesTheShapeAndBoundsIt) {
   EXPECT_LE(far, radius * (1 + 1e-12));
   EXPECT_NEAR(far, std::sqrt(0.11 * 0.11 + 0.002 * 0.002 + 0.025 * 0.025), 1e-12);
   // bad shapes name the field
-  WheelShape bad = grousered();
+  WheelWallShape bad = grousered();
   bad.grouser_thickness = 0.2;
   try {
     WheelWall x(bad);
@@ -170,9 +170,11 @@ TEST(WallPose, SetPoseIsAFunctionOfThePose) {
     // a point of the unmoved wall, relative to its frame, lands at origin + R (x - origin_0)
     auto c = make();
     const SurfaceMesh m0 = c->surface(0.01);
-    if (frame_attached_surface)  // (a plane's output disc is laid out from its normal alone)
-      for (std::size_t i = 0; i < m0.vertices.size(); i += 7)
+    if (frame_attached_surface) {  // (a plane's output disc is laid out from its normal alone)
+      for (std::size_t i = 0; i < m0.vertices.size(); i += 7) {
         EXPECT_VEC_NEAR(ma.vertices[i], a->origin + a->orientation * (m0.vertices[i] - c->origin), 1e-12);
+      }
+    }
   };
   check([] { return std::make_unique<PlaneWall>(Vec3(0.01, 0, 0), Vec3(0, 0, 1), 0.05); }, "plane", false);
   {

@@ -7,7 +7,7 @@
 
 namespace regolith {
 
-void WheelShape::validate() const {
+void WheelWallShape::validate() const {
   auto bad = [](const std::string& field, const std::string& why) {
     throw std::invalid_argument("wheel." + field + ": " + why);
   };
@@ -24,7 +24,7 @@ void WheelShape::validate() const {
     bad("grousers", "that many grousers of this thickness do not fit around the rim");
 }
 
-WheelWall::WheelWall(const WheelShape& shape) : shape_(shape) {
+WheelWall::WheelWall(const WheelWallShape& shape) : shape_(shape) {
   shape_.validate();
   const double R = shape_.radius, hw = 0.5 * shape_.width;
   bound_ = std::hypot(R, hw);

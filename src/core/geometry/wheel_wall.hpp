@@ -22,7 +22,9 @@
 
 namespace regolith {
 
-struct WheelShape {
+// (Named WheelWallShape, not WheelShape: coupling/bullet_rover.hpp's WheelShape describes a URDF
+// wheel, and two classes of one name in one program break the one-definition rule.)
+struct WheelWallShape {
   double radius = 0;            // m, rim radius R (> 0)
   double width = 0;             // m, W (> 0)
   int grousers = 0;             // count, evenly spaced (0: a plain cylinder)
@@ -32,12 +34,16 @@ struct WheelShape {
   void validate() const;        // throws std::invalid_argument naming the field
 };
 
+// The earlier name, for code written against it; it clashes with coupling/bullet_rover.hpp's
+// WheelShape in a file that includes both. Use WheelWallShape.
+using WheelShape = WheelWallShape;
+
 class WheelWall : public Wall {
  public:
   enum Feature { kRim = 0, kSideLow = 1, kSideHigh = 2, kEdgeLow = 3, kEdgeHigh = 4, kGrouser0 = 8 };
   static constexpr int kGrouserStride = 32;
 
-  explicit WheelWall(const WheelShape& shape);
+  explicit WheelWall(const WheelWallShape& shape);
 
   void find_contacts(const Vec3& c, double r, double range,
                      std::vector<WallContactPoint>& out) const override;
@@ -48,7 +54,7 @@ class WheelWall : public Wall {
   bool history_follows() const override { return true; }
   bool features_adjacent(int from, int to) const override;
 
-  const WheelShape& shape() const { return shape_; }
+  const WheelWallShape& shape() const { return shape_; }
   const Quat& pose_rotation() const { return rotation_; }
   const Vec3& pose_position() const { return position_; }
   // Closest point of the wheel's surface to q (body frame) as a contact (point, normal, signed
@@ -71,7 +77,7 @@ class WheelWall : public Wall {
   bool inside_box(const Box& b, const Vec3& p, double eps) const;
   static int part_of(int feature) { return feature < kGrouser0 ? -1 : (feature - kGrouser0) / kGrouserStride; }
 
-  WheelShape shape_;
+  WheelWallShape shape_;
   std::vector<Box> boxes_;
   double bound_ = 0;  // bounding sphere radius about the centre
   Quat rotation_ = Quat::Identity();
