@@ -132,7 +132,7 @@ TEST(DrivenBodies, ConstantTwistEndsAtPosePlusVelocityTimesTime) {
   w.add_sphere(Vec3(10, 10, 10), kGrainRadius, kGrain);  // far away: empty space for the body
   w.initialise();
   DrivenBodies bodies(w);
-  WheelShape ws;
+  WheelWallShape ws;
   ws.radius = 0.05;
   ws.width = 0.04;
   ws.grousers = 6;
@@ -244,7 +244,7 @@ TEST(DrivenBodies, CylinderPushedIntoTheBedFeelsAForceRisingWithDepth) {
   add_bed(w, bed);
   w.initialise();
   DrivenBodies bodies(w);
-  WheelShape ws;
+  WheelWallShape ws;
   ws.radius = 0.015;
   ws.width = 0.03;
   const double speed = 0.1, z_max = 0.012;  // m/s down; deepest sinkage of the lowest point, m
@@ -320,7 +320,7 @@ TEST(DrivenBodies, FreeCylinderIntegratedOutsideEndsCarryingItsWeight) {
   add_bed(w, bed);
   w.initialise();
   DrivenBodies bodies(w);
-  WheelShape ws;
+  WheelWallShape ws;
   ws.radius = 0.012;
   ws.width = 0.03;
   const double M = 0.05;  // kg: its weight, 0.49 N, sinks it a few mm (the sinkage test above)
@@ -442,7 +442,7 @@ struct Rig {
     o.seed = 11;
     add_to_world(w, fill_region(Region::box(Vec3(0, 0, 0.032), Vec3(0.06, 0.03, 0.06)),
                                 SizeDistribution::uniform(0.003, 0.005), o), kGrain, Vec3(0, 0, -0.3));
-    WheelShape ws;
+    WheelWallShape ws;
     ws.radius = 0.012;
     ws.width = 0.02;
     ws.grousers = 8;
