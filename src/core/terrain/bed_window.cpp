@@ -53,7 +53,7 @@ BedWindow::BedWindow(Bed& bed, double slab, double behind) : bed_(bed) {
   for (std::size_t k = 0; k < p.size(); ++k) {
     next_id_ = std::max(next_id_, p.id[k] + 1);
     const double x = p.x[k].x(), r = p.radius[k];
-    if (x - r >= x_max_ - slab_ && x + r <= x_max_) {
+    if (x >= x_max_ - slab_ && x < x_max_) {  // by centre: straddlers of the rear face too
       tx_.push_back(Vec3(x - (x_max_ - slab_), p.x[k].y(), p.x[k].z()));
       tr_.push_back(r);
       tv_.push_back(p.v[k]);
@@ -69,16 +69,36 @@ int BedWindow::follow(double x) {
   while (x - x_min_ > behind_ + slab_) {
     const Particles& p = std::as_const(w).particles();
     const double cut = x_min_ + slab_;
-    removed_ += w.remove_particles_if_not([&](std::size_t k) { return p.x[k].x() >= cut; });
+    // every grain not wholly ahead of the new rear wall goes: one left straddling it would start
+    // with an overlap of up to its radius against the wall
+    removed_ += w.remove_particles_if_not([&](std::size_t k) { return p.x[k].x() - p.radius[k] >= cut; });
     translate(bed_wall(w, bed_.bed_walls(), "wall_x_min"), Vec3(slab_, 0, 0), w.dt());
     translate(bed_wall(w, bed_.bed_walls(), "wall_x_max"), Vec3(slab_, 0, 0), w.dt());
+    // The template's rear face straddles x_max: its grains that would overlap a grain already
+    // there (the old front slab lay against the wall) are left out.
+    std::vector<std::size_t> near;
+    const double reach = x_max_ - 2 * bed_.max_diameter();
+    for (std::size_t k = 0; k < p.size(); ++k)
+      if (p.x[k].x() > reach) near.push_back(k);
+    std::vector<std::size_t> keep;
     for (std::size_t k = 0; k < tx_.size(); ++k) {
+      const Vec3 c = tx_[k] + Vec3(x_max_, 0, 0);
+      bool clear = true;
+      if (c.x() - tr_[k] < x_max_)
+        for (std::size_t j : near)
+          if ((p.x[j] - c).squaredNorm() < (p.radius[j] + tr_[k]) * (p.radius[j] + tr_[k])) {
+            clear = false;
+            break;
+          }
+      if (clear) keep.push_back(k);
+    }
+    for (std::size_t k : keep) {
       const int i = w.add_sphere(tx_[k] + Vec3(x_max_, 0, 0), tr_[k], bed_.grain_material(), tv_[k]);
       Particles& q = w.particles();
       q.w[std::size_t(i)] = tw_[k];
       q.id[std::size_t(i)] = next_id_++;
     }
-    inserted_ += tx_.size();
+    inserted_ += keep.size();
     x_min_ += slab_;
     x_max_ += slab_;
     ++shifts_;

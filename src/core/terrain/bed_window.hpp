@@ -4,21 +4,22 @@
 //
 // The bin of a prepared Bed is the window. When the followed point (a wheel's centre) lies more
 // than `behind` + one slab ahead of the rear wall, the window moves forward by one slab:
-//   1. the grains in the rear slab [x_min, x_min + slab) (by centre) are removed: the bed the
-//      body has already passed, rut included;
+//   1. the grains not wholly ahead of x_min + slab are removed: the bed the body has already
+//      passed, rut included;
 //   2. both end walls (wall_x_min, wall_x_max) move forward by the slab;
 //   3. the template slab is inserted in the new space at the front, [x_max, x_max + slab): a copy
-//      of the bed's own front slab as it was when the window was made (the grains wholly inside
-//      [length - slab, length), with their velocities), translated. Make the window right after
-//      Bed::prepare, load or reset, before a body disturbs the bed.
+//      of the bed's own front slab as it was when the window was made (the grains whose centre
+//      lies in [length - slab, length), with their velocities), translated; those of its rear
+//      face that would overlap a grain already there (the old front slab lay against the wall)
+//      are left out. Make the window right after Bed::prepare, load or reset.
 // What this changes physically: the ground behind the rear wall is gone, so the rut and whatever
 // it would still push back are cut off `behind` metres behind the body (keep it longer than the
 // disturbed zone behind a wheel, a few wheel radii); the front wall is `length - behind` ahead and
 // new ground appears there, never in front of the body's own disturbance as long as that is
 // shorter than the distance to the front wall; the inserted slab repeats one piece of the
-// prepared bed (its packing and surface) rather than a fresh pluviation, and its rear face, where
-// straddling grains were left out, is a thin looser seam with the grains before it, which
-// settles under gravity. Grains touching the moved end walls see a wall jump by one slab: the
+// prepared bed (its packing and surface) rather than a fresh pluviation, and where it meets the
+// grains before it (a wall-flat face against a straddling one, overlapping grains left out) is a
+// thin looser seam, which settles under gravity. Grains touching the moved end walls see a wall jump by one slab: the
 // rear one leaves with its grains, the front one moves away from grains that then lean on the
 // inserted slab. The world's time step and grains' material do not change.
 #include <cstddef>
