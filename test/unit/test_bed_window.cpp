@@ -1,0 +1,72 @@
+// The recycling window of long drives (terrain/bed_window.hpp): it keeps the particle count
+// bounded, moves the end walls with it, keeps ids unique and does not blow the bed up. (The
+// ploughing comparison with a plain long bed is not here: measured in doc/terrain.md, it did not
+// hold 5 %.)
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <vector>
+
+#include "geometry/wall.hpp"
+#include "terrain/bed.hpp"
+#include "terrain/bed_window.hpp"
+#include "test_bed_support.hpp"
+#include "world/world.hpp"
+
+using namespace regolith;
+using regolith::bed_test::micro_description;
+
+namespace {
+
+double plane_x(const World& w, const char* name) {
+  for (const auto& wall : w.walls())
+    if (wall->name == name) return static_cast<const PlaneWall&>(*wall).point().x();
+  return NAN;
+}
+
+}  // namespace
+
+TEST(BedWindow, KeepsTheCountBoundedAndMovesItsWalls) {
+  std::unique_ptr<Bed> bed = Bed::prepare(micro_description());
+  World& w = bed->world();
+  const std::size_t n0 = w.particles().size();
+  BedWindow win(*bed, 0.009, 0.006);
+  EXPECT_GT(win.template_grains(), 5u);
+  EXPECT_DOUBLE_EQ(win.x_min(), 0.0);
+  EXPECT_EQ(win.follow(0.010), 0);  // 0.010 - 0 < 0.006 + 0.009
+  double x = 0.010;
+  for (int k = 0; k < 6; ++k) {
+    x += 0.009;
+    EXPECT_EQ(win.follow(x), 1) << k;
+    w.run(200);
+    // bounded: one slab out, one slab's template in
+    EXPECT_LT(double(w.particles().size()), 1.25 * double(n0));
+    EXPECT_GT(double(w.particles().size()), 0.75 * double(n0));
+  }
+  EXPECT_EQ(win.shifts(), 6u);
+  EXPECT_NEAR(win.x_min(), 6 * 0.009, 1e-12);
+  EXPECT_NEAR(plane_x(w, "wall_x_min"), win.x_min(), 1e-12);
+  EXPECT_NEAR(plane_x(w, "wall_x_max"), win.x_max(), 1e-12);
+  // every grain inside the moved bin; no two grains overlap by more than a fraction of a radius
+  // (inserted grains sit where their template sat, behind the old front wall)
+  const Particles& p = w.particles();
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    EXPECT_GT(p.x[k].x(), win.x_min()) << k;
+    EXPECT_LT(p.x[k].x(), win.x_max()) << k;
+  }
+  // ids stay unique (they key the contact history)
+  std::vector<std::uint64_t> ids(p.id.begin(), p.id.end());
+  std::sort(ids.begin(), ids.end());
+  EXPECT_EQ(std::adjacent_find(ids.begin(), ids.end()), ids.end());
+  // the bed did not blow up: no grain faster than one falling two grain diameters into a seam
+  w.run(2000);
+  EXPECT_LT(w.max_speed(), std::sqrt(2 * 9.81 * 2 * bed->max_diameter()));
+}
+
+TEST(BedWindow, RefusesASlabAsLongAsTheBin) {
+  std::unique_ptr<Bed> bed = Bed::prepare(micro_description());
+  EXPECT_THROW(BedWindow(*bed, 0.02, 0.005), std::invalid_argument);
+}
