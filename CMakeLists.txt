@@ -142,7 +142,19 @@ foreach(test_src ${REGOLITH_GTESTS})
     target_link_libraries(${test_name} regolith_bullet)
   endif()
   target_compile_options(${test_name} PRIVATE ${REGOLITH_OPT_FLAGS})
-  add_test(NAME ${test_name} COMMAND ${test_name} WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  if(test_name STREQUAL "test_discrepancy_concealed")
+    # The concealed-data proofs of the mismatch analysis take minutes of CPU per case: the
+    # rolling-resistance case runs with the suite, the null and adhesion cases carry the label
+    # "long" (scripts/test.sh leaves them out; run them with `ctest -L long`).
+    add_test(NAME ${test_name} COMMAND ${test_name} --gtest_filter=*RollingResistance*
+             WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+    add_test(NAME ${test_name}_long COMMAND ${test_name} --gtest_filter=-*RollingResistance*
+             WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+    set_tests_properties(${test_name}_long PROPERTIES LABELS long
+                         ENVIRONMENT "OMP_NUM_THREADS=2;OMP_WAIT_POLICY=passive")
+  else()
+    add_test(NAME ${test_name} COMMAND ${test_name} WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  endif()
   set_tests_properties(${test_name} PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2;OMP_WAIT_POLICY=passive")
   add_dependencies(regolith_tests ${test_name})
 endforeach()

@@ -7,4 +7,5 @@ bash "$here/scripts/build.sh"
 build=${REGOLITH_BUILD:-$here/build}
 export ROS_HOME=$(mktemp -d)
 cd "$build"
-ctest --output-on-failure -j"${JOBS:-2}" --timeout 900
+# Tests labelled "long" (minutes of CPU each) are left out: `ctest -L long` runs them.
+ctest --output-on-failure -j"${JOBS:-2}" --timeout 900 -LE long

@@ -1,4 +1,3 @@
-// See bullet_wheel_wall.hpp: the only place that includes geometry/wheel_wall.hpp.
 #include "coupling/bullet_wheel_wall.hpp"
 
 #include "geometry/wheel_wall.hpp"
@@ -7,7 +6,7 @@ namespace regolith {
 
 std::unique_ptr<Wall> make_cylinder_wheel_wall(double radius, double width, int grousers,
                                                double grouser_height, double grouser_thickness) {
-  WheelShape s;
+  WheelWallShape s;
   s.radius = radius;
   s.width = width;
   s.grousers = grousers;

@@ -1,7 +1,6 @@
 #pragma once
-// A cylinder wheel's DEM wall from plain numbers. geometry/wheel_wall.hpp names the wall's own
-// parameters regolith::WheelShape too, so it is included by bullet_wheel_wall.cpp alone and the
-// rest of the coupling (which means coupling/bullet_rover.hpp's WheelShape) calls through here.
+// A cylinder wheel's DEM wall (geometry/wheel_wall) from plain numbers, so that the coupling,
+// which describes a URDF wheel with coupling/bullet_rover.hpp's WheelShape, needs no wall header.
 #include <memory>
 
 #include "geometry/wall.hpp"

@@ -1,6 +1,6 @@
 #pragma once
 // What a single-wheel test bed measures, as pure functions of a wheel's state, its wrench and the
-// grains touching it (no Bullet, no world state kept). Conventions (shared/recordings/FORMAT.md):
+// grains touching it (no Bullet, no world state kept). Conventions (data/recordings/FORMAT.md):
 // slip = 1 - v / (omega r) for a driven wheel; sinkage positive downward from the undisturbed
 // surface; drawbar pull positive forward (the wheel pulls the carriage); SI units throughout.
 //

@@ -34,10 +34,6 @@ struct WheelWallShape {
   void validate() const;        // throws std::invalid_argument naming the field
 };
 
-// The earlier name, for code written against it; it clashes with coupling/bullet_rover.hpp's
-// WheelShape in a file that includes both. Use WheelWallShape.
-using WheelShape = WheelWallShape;
-
 class WheelWall : public Wall {
  public:
   enum Feature { kRim = 0, kSideLow = 1, kSideHigh = 2, kEdgeLow = 3, kEdgeHigh = 4, kGrouser0 = 8 };

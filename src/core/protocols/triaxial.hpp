@@ -21,7 +21,7 @@
 //                follows, or a pressure membrane: the confining stress applied to the outermost
 //                particles of each cell of an (angle, height) grid); the curves are recorded.
 //
-// Sign conventions (shared/recordings/FORMAT.md): compression positive for stresses and axial
+// Sign conventions (data/recordings/FORMAT.md): compression positive for stresses and axial
 // strain; volumetric strain positive in contraction, negative in dilation. q = sigma_a - sigma_r.
 // Stresses are those the boundaries measure: sigma_a = mean of the two plate forces / (pi R^2)
 // (or the top plate's, confinement.axial_measurement),
