@@ -332,7 +332,7 @@ void load_cache(const std::string& path, World& w, CacheHeader& h) {
 }
 
 // The CPUs this process may run on ("0", "0,1"): the vCPUs of a VM can differ in speed, so a
-// one-thread figure means little without it (bench/README.md, session 7).
+// one-thread figure means little without it (bench/README.md).
 std::string allowed_cpus() {
   cpu_set_t set;
   CPU_ZERO(&set);

@@ -1,5 +1,5 @@
 #pragma once
-// Angle-of-repose calibration campaign, end to end (issue 3):
+// Angle-of-repose calibration campaign, end to end:
 //
 //   design (factorial | Morris | LHS) over named AorConfig parameters
 //     -> one AorConfig per design point (AorConfig::set_parameter on a copy of the base)

@@ -1,5 +1,5 @@
 #pragma once
-// Triaxial calibration campaign (issue 4): named TriaxialConfig parameters calibrated so that the
+// Triaxial calibration campaign: named TriaxialConfig parameters calibrated so that the
 // simulated peak deviatoric stresses reproduce the triaxial recordings of a recording set
 // (data/recordings/FORMAT.md), e.g. qhe-triaxial (seed 002 Table 2).
 //

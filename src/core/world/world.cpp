@@ -536,7 +536,7 @@ std::size_t World::pair_rows_batched(long lo, long hi, long own_lo, long own_hi,
   const std::uint32_t* const ioff = nlist_.inner_offsets();
   // The partners' kinematics, radii and history are gathered when the batch is full, not when a
   // pair is found touching, so that the screen stays a short loop of loads and compares (a
-  // prefetch of them from the screen was measured slower: bench/README, session 6).
+  // prefetch of them from the screen was measured slower: bench/README).
   auto flush = [&] {
     for (int l = 0; l < nb; ++l) {
       const Kin& ki = kin[bi[l]];
