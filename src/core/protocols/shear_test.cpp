@@ -95,11 +95,7 @@ ShearTestConfig ShearTestConfig::from_yaml(const YAML::Node& root, const std::st
     s.finish();
   }
   top.finish();
-  try {
-    c.validate();
-  } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument((file.empty() ? "" : file + ": ") + e.what());
-  }
+  config_checks::validate_in_file(c, file);
   return c;
 }
 
