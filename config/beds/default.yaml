@@ -1,9 +1,7 @@
 # The default soil bin: calibrated FJS-1 grains (config/materials/fjs1_calibrated.yaml) in a
-# 0.20 x 0.10 m bin, 25 mm deep: 26,558 grains of 2.5-3.5 mm rained in, 19,288 after levelling,
-# porosity 0.441; its preparation took 512 s (0.71 s simulated) on a 2-core machine under light
-# load (2026-12-21, `regolith_bed --config config/beds/default.yaml --out out/bed`): the calibrated
-# material's contact composition runs on the engine's general contact path, several times slower
-# per contact than the fused Hertz-Mindlin path of the reference benchmark. Read by regolith::read_bed_description (terrain/bed_description.hpp); every key is
+# 0.20 x 0.10 m bin, 25 mm deep: 26,558 grains of 2.5-3.5 mm rained in, 19,314 after levelling,
+# porosity 0.440; its preparation took 58 s (0.71 s simulated) on a 2-core machine, 2 threads
+# (2026-12-24, `regolith_bed --config config/beds/default.yaml --out out/bed`). Read by regolith::read_bed_description (terrain/bed_description.hpp); every key is
 # optional unless marked required; an unknown key or a bad value is an error naming file, line
 # and key. Frame "bed": floor z = 0, x from 0 to length, y from -width/2 to width/2, z up.
 material: ../materials/fjs1_calibrated.yaml  # path of the calibrated material file (what regolith_aor --calibrate writes), relative to this file; required

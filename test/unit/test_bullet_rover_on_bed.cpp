@@ -12,6 +12,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
+#include <string>
 
 #include "coupling/bullet_cosim.hpp"
 #include "coupling/bullet_rover.hpp"
@@ -118,10 +120,20 @@ TEST(BulletRoverOnBed, AtRestTheWheelsCarryTheRoversWeight) {
   // At rest: both windows give the same load (within 5 % of the weight) and the chassis has stopped.
   EXPECT_NEAR(first, second, 0.05 * weight) << first << " N then " << second << " N";
   EXPECT_LT(rover->link_state(0).velocity.norm(), 5e-3);
-  // All four wheels stand on the bed: each carries a real share (a quarter by symmetry, more or less
-  // as the grains under each wheel differ).
-  for (int k = 0; k < 4; ++k)
-    EXPECT_GT(wheel_sum[k] / (n[0] + n[1]), 0.1 * weight) << rover->wheel_shape(k).link;
+  // A rigid chassis on four wheels is statically indeterminate: how the weight splits between the
+  // two diagonals depends on the ground under each wheel. Statics fixes the rest: with the mass
+  // centred between wheels at (+-a, +-b), the moments about both axes balance only if the two
+  // wheels of each diagonal carry the same load (F_fl = F_rr, F_fr = F_rl). Each wheel touches.
+  std::map<std::string, double> load;
+  for (int k = 0; k < 4; ++k) {
+    load[rover->wheel_shape(k).link] = wheel_sum[k] / (n[0] + n[1]);
+    EXPECT_GT(load[rover->wheel_shape(k).link], 0.01 * weight) << rover->wheel_shape(k).link << " hangs";
+  }
+  ASSERT_EQ(load.size(), 4u);
+  EXPECT_NEAR(load["front_left_wheel"], load["rear_right_wheel"], 0.05 * weight);
+  EXPECT_NEAR(load["front_right_wheel"], load["rear_left_wheel"], 0.05 * weight);
+  std::printf("wheel loads: front left %.3f, rear right %.3f; front right %.3f, rear left %.3f N\n",
+              load["front_left_wheel"], load["rear_right_wheel"], load["front_right_wheel"], load["rear_left_wheel"]);
   // The chassis is level within a few degrees (no wheel hangs in a hole).
   const Vec3 up = rover->link_state(0).orientation * Vec3::UnitZ();
   EXPECT_GT(up.z(), std::cos(5.0 * M_PI / 180));

@@ -1,4 +1,5 @@
-// The pair loop's fast path (hertz + mindlin_history + epsd2) against the slot kernel, and the
+// The pair loop's fast path (hertz with mindlin_history or linear_coulomb, with epsd2,
+// linear_spring_limit or no rolling) against the slot kernel, and the
 // engine's performance machinery against the plain path: spatial sorting must keep ids and
 // contact history, a fixed thread count must be bit-reproducible.
 #include <gtest/gtest.h>
@@ -19,7 +20,32 @@ namespace {
 
 double rel(double a, double b, double scale) { return std::fabs(a - b) / scale; }
 
-TEST(FastKernel, MatchesSlotKernel) {
+// The Hertzian compositions the fast path covers (hertz_mindlin_fast_path).
+struct FastComposition {
+  const char* tangential;
+  const char* rolling;
+  bool coulomb() const { return std::string(tangential) == "linear_coulomb"; }
+};
+const FastComposition kCompositions[] = {{"mindlin_history", "epsd2"},
+                                         {"linear_coulomb", "linear_spring_limit"},
+                                         {"mindlin_history", "linear_spring_limit"},
+                                         {"linear_coulomb", "epsd2"}};
+
+template <bool Rolling>
+bool fast_pair(bool coulomb, const HertzMindlinCoeffs& c, const Vec3& d, double ri, double rj, double mi, double mj,
+               const Vec3& vi, const Vec3& wi, const Vec3& vj, const Vec3& wj, double dt, double* ht, double* hr,
+               PairForces& o) {
+  if (coulomb)
+    return hertz_mindlin_pair<Rolling, true>(c, d.x(), d.y(), d.z(), d.squaredNorm(), ri, rj, mi, mj, vi.data(),
+                                             wi.data(), vj.data(), wj.data(), dt, ht, hr, o);
+  return hertz_mindlin_pair<Rolling, false>(c, d.x(), d.y(), d.z(), d.squaredNorm(), ri, rj, mi, mj, vi.data(),
+                                            wi.data(), vj.data(), wj.data(), dt, ht, hr, o);
+}
+
+class FastKernelComposition : public ::testing::TestWithParam<FastComposition> {};
+
+TEST_P(FastKernelComposition, MatchesSlotKernel) {
+  const FastComposition fc = GetParam();
   MaterialTable mt;
   Material m;
   m.youngs_modulus = 45e6;
@@ -37,9 +63,9 @@ TEST(FastKernel, MatchesSlotKernel) {
   mt.set_default_interaction(x);
   ContactModelSpec spec;
   spec.normal = "hertz";
-  spec.damping = "restitution";
-  spec.tangential = "mindlin_history";
-  spec.rolling = "epsd2";
+  spec.damping = fc.coulomb() ? "seed001" : "restitution";
+  spec.tangential = fc.tangential;
+  spec.rolling = fc.rolling;
   ContactModel cm(spec);
   cm.prepare(mt);
   ASSERT_TRUE(hertz_mindlin_fast_path(cm));
@@ -51,7 +77,7 @@ TEST(FastKernel, MatchesSlotKernel) {
   for (int trial = 0; trial < 20000; ++trial) {
     const int ma = trial % 2, mb = (trial / 2) % 2;
     const PairCoeffs& pc = cm.pair(ma, mb);
-    const HertzMindlinCoeffs c = HertzMindlinCoeffs::from(pc);
+    const HertzMindlinCoeffs c = fast_coeffs(cm, pc);
     const double ri = 0.5e-3 + 0.5e-3 * pos(rng), rj = 0.5e-3 + 0.5e-3 * pos(rng);
     const double mi = 2900 * 4.18879 * ri * ri * ri, mj = 2900 * 4.18879 * rj * rj * rj;
     Vec3 dir(u(rng), u(rng), u(rng));
@@ -65,6 +91,7 @@ TEST(FastKernel, MatchesSlotKernel) {
     double h0[6];
     const double hs = trial % 4 == 0 ? 0.0 : (trial % 4 == 1 ? 1e-7 : 1e-5);
     for (double& v : h0) v = hs * u(rng);
+    for (int k = 0; k < 3 && fc.coulomb(); ++k) h0[k] *= 1e4;  // linear_coulomb keeps a force
     for (int k = 3; k < 6; ++k) h0[k] *= 1e-3;  // a torque-sized rolling history
     // slot kernel
     ContactGeometry g;
@@ -84,9 +111,8 @@ TEST(FastKernel, MatchesSlotKernel) {
     double hf[6];
     std::copy(h0, h0 + 6, hf);
     PairForces o;
-    ASSERT_TRUE(hertz_mindlin_pair<true>(c, d.x(), d.y(), d.z(), d.squaredNorm(), ri, rj, mi, mj, vi.data(),
-                                         wi.data(), vj.data(), wj.data(), dt, hf + L.tangential, hf + L.rolling,
-                                         o));
+    ASSERT_TRUE(fast_pair<true>(fc.coulomb(), c, d, ri, rj, mi, mj, vi, wi, vj, wj, dt, hf + L.tangential,
+                                hf + L.rolling, o));
     const double fs = res.force.norm() + 1e-300, ts = std::max(ti.norm(), tj.norm()) + 1e-300;
     for (int k = 0; k < 3; ++k) {
       EXPECT_LT(rel(o.f[k], res.force[k], fs), 1e-10) << "trial " << trial;
@@ -111,8 +137,9 @@ TEST(FastKernel, MatchesSlotKernel) {
   // not touching
   PairForces o;
   double h[6] = {0};
-  EXPECT_FALSE(hertz_mindlin_pair<true>(HertzMindlinCoeffs::from(cm.pair(0, 0)), 2e-3, 0, 0, 4e-6, 0.5e-3, 0.5e-3,
-                                        1, 1, h, h, h, h, dt, h, h + 3, o));
+  const Vec3 z = Vec3::Zero();
+  EXPECT_FALSE(fast_pair<true>(fc.coulomb(), fast_coeffs(cm, cm.pair(0, 0)), Vec3(2e-3, 0, 0), 0.5e-3, 0.5e-3, 1, 1,
+                               z, z, z, z, dt, h, h + 3, o));
 }
 
 // The walls' fast path (hertz_mindlin_law with the wall as a body of infinite radius and mass)
@@ -120,8 +147,9 @@ TEST(FastKernel, MatchesSlotKernel) {
 // moves and turns, over a few steps so that the tangential and rolling history build up and the
 // sliding cap is reached. The world's particle load, the wall's load and the history must be the
 // general kernel's to rounding.
-TEST(FastKernel, WallFastPathMatchesSlotKernel) {
-  for (const char* rolling : {"epsd2", "none"}) {
+TEST_P(FastKernelComposition, WallFastPathMatchesSlotKernel) {
+  const FastComposition fc = GetParam();
+  for (const char* rolling : {fc.rolling, "none"}) {
     World w;
     w.settings().gravity = Vec3::Zero();
     w.settings().time_step = 1e-6;
@@ -138,9 +166,10 @@ TEST(FastKernel, WallFastPathMatchesSlotKernel) {
     ContactModelSpec spec;
     spec.normal = "hertz";
     spec.damping = "restitution";
-    spec.tangential = "mindlin_history";
+    spec.tangential = fc.tangential;
     spec.rolling = rolling;
     w.set_contact_model(spec);
+    ASSERT_TRUE(hertz_mindlin_fast_path(w.contact_model()));
     const Vec3 nrm = Vec3(0.1, -0.2, 1).normalized();
     PlaneWall& plane = w.emplace_wall<PlaneWall>(Vec3(0, 0, 0), nrm);
     plane.velocity = Vec3(0.5, -0.2, 0.0);  // fast enough to slide within the steps below
@@ -200,7 +229,8 @@ TEST(FastKernel, WallFastPathMatchesSlotKernel) {
   }
 }
 
-TEST(FastKernel, BatchMatchesPair) {
+TEST_P(FastKernelComposition, BatchMatchesPair) {
+  const FastComposition fc = GetParam();
   MaterialTable mt;
   mt.add(Material{});
   Interaction x;
@@ -209,10 +239,11 @@ TEST(FastKernel, BatchMatchesPair) {
   x.rolling_friction = 0.3;
   mt.set_default_interaction(x);
   ContactModelSpec spec;
-  spec.rolling = "epsd2";
+  spec.tangential = fc.tangential;
+  spec.rolling = fc.rolling;
   ContactModel cm(spec);
   cm.prepare(mt);
-  const HertzMindlinCoeffs c = HertzMindlinCoeffs::from(cm.pair(0, 0));
+  const HertzMindlinCoeffs c = fast_coeffs(cm, cm.pair(0, 0));
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> u(-1, 1), pos(0, 1);
   const double dt = 6.5e-6;
@@ -236,7 +267,7 @@ TEST(FastKernel, BatchMatchesPair) {
       }
       std::array<double, 6> h;
       const double hs = l % 4 == 0 ? 0.0 : 1e-6;
-      for (int k = 0; k < 6; ++k) h[k] = hs * u(rng) * (k < 3 ? 1 : 1e-3);
+      for (int k = 0; k < 6; ++k) h[k] = hs * u(rng) * (k < 3 ? (fc.coulomb() ? 1e4 : 1) : 1e-3);
       b.dx[l] = d.x(); b.dy[l] = d.y(); b.dz[l] = d.z(); b.d2[l] = d.squaredNorm();
       b.ri[l] = ri; b.rj[l] = rj; b.mi[l] = mi; b.mj[l] = mj;
       b.dvx[l] = vi.x() - vj.x(); b.dvy[l] = vi.y() - vj.y(); b.dvz[l] = vi.z() - vj.z();
@@ -244,10 +275,11 @@ TEST(FastKernel, BatchMatchesPair) {
       b.dwx[l] = wi.x() - wj.x(); b.dwy[l] = wi.y() - wj.y(); b.dwz[l] = wi.z() - wj.z();
       b.htx[l] = h[0]; b.hty[l] = h[1]; b.htz[l] = h[2]; b.hrx[l] = h[3]; b.hry[l] = h[4]; b.hrz[l] = h[5];
       href[l] = h;
-      tref[l] = hertz_mindlin_pair<true>(c, d.x(), d.y(), d.z(), d.squaredNorm(), ri, rj, mi, mj, vi.data(), wi.data(),
-                                         vj.data(), wj.data(), dt, href[l].data(), href[l].data() + 3, ref[l]);
+      tref[l] = fast_pair<true>(fc.coulomb(), c, d, ri, rj, mi, mj, vi, wi, vj, wj, dt, href[l].data(),
+                                href[l].data() + 3, ref[l]);
     }
-    hertz_mindlin_batch<true>(c, b, n, dt);
+    if (fc.coulomb()) hertz_mindlin_batch<true, true>(c, b, n, dt);
+    else hertz_mindlin_batch<true, false>(c, b, n, dt);
     for (int l = 0; l < n; ++l) {
       ASSERT_EQ(b.touch[l] != 0, tref[l] != 0) << "lane " << l;
       if (!tref[l]) continue;
@@ -272,6 +304,70 @@ TEST(FastKernel, BatchMatchesPair) {
     }
   }
   EXPECT_GT(touching, 500);
+}
+
+INSTANTIATE_TEST_SUITE_P(Hertzian, FastKernelComposition, ::testing::ValuesIn(kCompositions),
+                         [](const ::testing::TestParamInfo<FastComposition>& i) {
+                           return std::string(i.param.tangential) + "_" + i.param.rolling;
+                         });
+
+// The calibrated beds' composition (hertz, seed001 damping, linear_coulomb, linear_spring_limit)
+// on the world's fast path against the same world on the general kernel: a heap of grains of one
+// material on a floor of another (the batched pair loop with its common-material coefficients) must
+// follow the general kernel's trajectory to rounding.
+TEST(FastKernel, CalibratedCompositionWorldFollowsGeneralKernel) {
+  auto run = [](bool general) {
+    World w;
+    w.settings().gravity = Vec3(0, 0, -200);
+    w.settings().time_step = 5e-6;
+    w.settings().skin = 0.4e-3;
+    w.settings().threads = 1;
+    w.settings().force_general_kernel = general;
+    Material grain;
+    grain.youngs_modulus = 45e6;
+    grain.poisson_ratio = 0.3;
+    grain.density = 2900;
+    w.materials().add(grain);
+    Material steel;
+    steel.name = "steel";
+    steel.youngs_modulus = 200e9;
+    steel.poisson_ratio = 0.3;
+    steel.density = 7850;
+    const int wall_mat = w.materials().add(steel);
+    Interaction x;
+    x.restitution = 0.2;
+    x.friction = 0.7;
+    x.rolling_friction = 0.6;
+    w.materials().set_default_interaction(x);
+    ContactModelSpec spec;
+    spec.normal = "hertz";
+    spec.damping = "seed001";
+    spec.tangential = "linear_coulomb";
+    spec.rolling = "linear_spring_limit";
+    w.set_contact_model(spec);
+    PlaneWall& floor = w.emplace_wall<PlaneWall>(Vec3(0, 0, 0), Vec3(0, 0, 1));
+    floor.material = wall_mat;
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<double> u(-1, 1);
+    const double r = 0.75e-3, a = 1.55e-3;
+    for (int k = 0; k < 400; ++k) {
+      const int ix = k % 8, iy = (k / 8) % 8, iz = k / 64;
+      w.add_sphere(Vec3(ix * a + 1e-5 * u(rng), iy * a + 1e-5 * u(rng), r + iz * a + 1e-5 * u(rng)),
+                   r * (1 + 0.1 * u(rng)), 0, Vec3(0.05 * u(rng), 0.05 * u(rng), 0.0));
+    }
+    w.initialise();
+    for (int s = 0; s < 600; ++s) w.step();
+    return std::make_pair(w.particles().x, w.contact_model().layout().stride);
+  };
+  const auto fast = run(false), general = run(true);
+  ASSERT_EQ(fast.first.size(), general.first.size());
+  double worst = 0, moved = 0;
+  for (std::size_t i = 0; i < fast.first.size(); ++i) {
+    worst = std::max(worst, (fast.first[i] - general.first[i]).norm());
+    moved = std::max(moved, std::fabs(fast.first[i].z() - (0.75e-3 + double(i / 64) * 1.55e-3)));
+  }
+  EXPECT_GT(moved, 1e-4);     // the heap fell and rearranged: the test is not trivially equal
+  EXPECT_LT(worst, 1e-9);     // metres: the two kernels agree to rounding over 600 steps
 }
 
 // A loose, moving heap of spheres on a plate: enough particles for sorting, fast enough for

@@ -279,37 +279,53 @@ inline bool evaluate_contact(const ContactModel& cm, const PairCoeffs& pc, const
   return true;
 }
 
-// ---- fast path of one composition, for the pair loop
-// normal hertz (any damping), tangential mindlin_history, rolling epsd2 or none, no adhesion:
-// evaluate_contact() written out on plain doubles, with the square roots shared between slots.
-// With a = sqrt(R* s): k_secant = K_H sqrt(s) = 4/3 E* a, k_t = 8 G* a, and q = sqrt(m* k_secant)
-// gives both dashpots (C_H s^1/4 = damping q; sqrt(k_t m*) = sqrt(6 G*/E*) q). Three square roots
-// and two divisions per contact instead of eight and four; results agree with evaluate_contact()
-// to rounding (test_fast_kernel).
+// ---- fast path of the Hertzian compositions, for the pair loop
+// normal hertz (any damping), tangential mindlin_history or linear_coulomb, rolling epsd2,
+// linear_spring_limit or none, no adhesion, no bond: evaluate_contact() written out on plain
+// doubles, with the square roots shared between slots. With a = sqrt(R* s): k_secant = K_H sqrt(s)
+// = 4/3 E* a, and every other stiffness of these laws is a constant times a (mindlin_history's
+// k_t = 8 G* a; linear_coulomb's ratio * 3/2 k_secant; the rolling springs are R*^2 times a
+// multiple of k_secant); q = sqrt(m* k_secant) gives both dashpots (C_H s^1/4 = damping q;
+// sqrt(k_t m*) = sqrt(6 G*/E*) q). Three square roots and two divisions per contact instead of
+// eight and four; results agree with evaluate_contact() to rounding (test_fast_kernel).
+// The template flag Coulomb picks linear_coulomb (history: the elastic tangential force) over
+// mindlin_history (history: the spring elongation).
 #if defined(__GNUC__)
 #define REGOLITH_ALWAYS_INLINE inline __attribute__((always_inline))
 #else
 #define REGOLITH_ALWAYS_INLINE inline
 #endif
 struct HertzMindlinCoeffs {
+  // kt: tangential stiffness / a; gt: tangential dashpot / q (0 for linear_coulomb);
+  // kr: rolling stiffness / (R*^2 k_secant)
   double kh = 0, damp = 0, kt = 0, gt = 0, mu = 0, mur = 0, kr = 0, pad = 0;
-  static HertzMindlinCoeffs from(const PairCoeffs& pc) {
+  static HertzMindlinCoeffs from(const PairCoeffs& pc, TangentialModel tangential = TangentialModel::MindlinHistory,
+                                 RollingModel rolling = RollingModel::Epsd2) {
     HertzMindlinCoeffs c;
     c.kh = 4.0 / 3.0 * pc.e_star;
     c.damp = pc.damping;
-    c.kt = 8 * pc.g_star;
-    c.gt = -2 * std::sqrt(5.0 / 6.0) * pc.tangential_damping * std::sqrt(c.kt / c.kh);
+    if (tangential == TangentialModel::LinearCoulomb) {
+      c.kt = pc.tangential_ratio * 1.5 * c.kh;  // ratio * k_tangent, k_tangent = 3/2 k_secant
+      c.gt = 0;
+    } else {
+      c.kt = 8 * pc.g_star;
+      c.gt = -2 * std::sqrt(5.0 / 6.0) * pc.tangential_damping * std::sqrt(c.kt / c.kh);
+    }
     c.mu = pc.friction;
     c.mur = pc.rolling_friction;
-    c.kr = 2.25 * pc.rolling_friction * pc.rolling_friction;
+    // epsd2: 2.25 f_r^2 R*^2 k_secant; linear_spring_limit: R*^2 k_t
+    c.kr = rolling == RollingModel::LinearSpringLimit ? c.kt / c.kh : 2.25 * pc.rolling_friction * pc.rolling_friction;
     return c;
   }
 };
 
 inline bool hertz_mindlin_fast_path(const ContactModel& cm) {
-  return cm.normal == NormalModel::Hertz && cm.tangential == TangentialModel::MindlinHistory &&
-         (cm.rolling == RollingModel::None || cm.rolling == RollingModel::Epsd2) &&
+  return cm.normal == NormalModel::Hertz &&
+         (cm.tangential == TangentialModel::MindlinHistory || cm.tangential == TangentialModel::LinearCoulomb) &&
          cm.adhesion == AdhesionModel::None && cm.bond == BondModel::None;
+}
+inline HertzMindlinCoeffs fast_coeffs(const ContactModel& cm, const PairCoeffs& pc) {
+  return HertzMindlinCoeffs::from(pc, cm.tangential, cm.rolling);
 }
 
 namespace detail {
@@ -345,7 +361,7 @@ struct PairForces {
 // body's (vx, vy, vz), relative angular velocity (wx, wy, wz; read only with rolling), effective
 // radius R and mass m. Gives the normal force magnitude fn, the tangential force ft and the
 // rolling torque mr on i.
-template <bool Rolling>
+template <bool Rolling, bool Coulomb = false>
 REGOLITH_ALWAYS_INLINE void hertz_mindlin_law(const HertzMindlinCoeffs& c, double nx, double ny, double nz, double s,
                                               double vx, double vy, double vz, double wx, double wy, double wz,
                                               double R, double m, double dt, double* ht, double* hr, double& fn_out,
@@ -356,29 +372,50 @@ REGOLITH_ALWAYS_INLINE void hertz_mindlin_law(const HertzMindlinCoeffs& c, doubl
   const double ksec = c.kh * a;
   const double q = std::sqrt(m * ksec);
   const double fn = std::max(ksec * s - c.damp * q * vn, 0.0);
-  // tangential: incremental spring 8 G* a, dashpot -2 sqrt(5/6) eta_T sqrt(k_t m*), Coulomb cap
   detail::to_tangent_plane3(ht, nx, ny, nz);
   const double tx = vx - vn * nx, ty = vy - vn * ny, tz = vz - vn * nz;
   const double kt = c.kt * a;
-  const double gt = c.gt * q;
-  double xx = ht[0] + dt * tx, xy = ht[1] + dt * ty, xz = ht[2] + dt * tz;
-  double fx = -kt * xx - gt * tx, fy = -kt * xy - gt * ty, fz = -kt * xz - gt * tz;
   const double flim = c.mu * fn;
-  const double fm2 = fx * fx + fy * fy + fz * fz;
-  if (fm2 > flim * flim) {  // sliding: the spring that gives the capped force
-    const double sc = flim / std::sqrt(fm2);
-    fx *= sc;
-    fy *= sc;
-    fz *= sc;
-    const double ikt = 1.0 / kt;
-    xx = -(fx + gt * tx) * ikt;
-    xy = -(fy + gt * ty) * ikt;
-    xz = -(fz + gt * tz) * ikt;
+  double fx, fy, fz;
+  if (Coulomb) {
+    // linear_coulomb: the elastic force itself is the history, incremented by -k_t dt v_t, capped
+    const double kd = kt * dt;
+    fx = ht[0] - kd * tx;
+    fy = ht[1] - kd * ty;
+    fz = ht[2] - kd * tz;
+    const double fm2 = fx * fx + fy * fy + fz * fz;
+    if (fm2 > flim * flim) {
+      const double sc = flim / std::sqrt(fm2);
+      fx *= sc;
+      fy *= sc;
+      fz *= sc;
+    }
+    ht[0] = fx;
+    ht[1] = fy;
+    ht[2] = fz;
+  } else {
+    // mindlin_history: incremental spring 8 G* a, dashpot -2 sqrt(5/6) eta_T sqrt(k_t m*), cap
+    const double gt = c.gt * q;
+    double xx = ht[0] + dt * tx, xy = ht[1] + dt * ty, xz = ht[2] + dt * tz;
+    fx = -kt * xx - gt * tx;
+    fy = -kt * xy - gt * ty;
+    fz = -kt * xz - gt * tz;
+    const double fm2 = fx * fx + fy * fy + fz * fz;
+    if (fm2 > flim * flim) {  // sliding: the spring that gives the capped force
+      const double sc = flim / std::sqrt(fm2);
+      fx *= sc;
+      fy *= sc;
+      fz *= sc;
+      const double ikt = 1.0 / kt;
+      xx = -(fx + gt * tx) * ikt;
+      xy = -(fy + gt * ty) * ikt;
+      xz = -(fz + gt * tz) * ikt;
+    }
+    ht[0] = xx;
+    ht[1] = xy;
+    ht[2] = xz;
   }
-  ht[0] = xx;
-  ht[1] = xy;
-  ht[2] = xz;
-  // rolling (epsd2): spring 2.25 f_r^2 R*^2 k_secant, torque capped at f_r R* F_n
+  // rolling: spring c.kr R*^2 k_secant (epsd2 or linear_spring_limit), torque capped at f_r R* F_n
   double mx = 0, my = 0, mz = 0;
   if (Rolling && c.mur > 0) {
     detail::to_tangent_plane3(hr, nx, ny, nz);
@@ -411,7 +448,7 @@ REGOLITH_ALWAYS_INLINE void hertz_mindlin_law(const HertzMindlinCoeffs& c, doubl
 // d = x_i - x_j, dist2 = |d|^2; v, w: (predicted) velocities of i and j. ht, hr: tangential and
 // rolling history of the pair (hr unused without rolling). Returns false when not touching (the
 // caller clears the history).
-template <bool Rolling>
+template <bool Rolling, bool Coulomb = false>
 REGOLITH_ALWAYS_INLINE bool hertz_mindlin_pair(const HertzMindlinCoeffs& c, double dx, double dy, double dz, double dist2,
                                double ri, double rj, double mi, double mj, const double* vi, const double* wi,
                                const double* vj, const double* wj, double dt, double* ht, double* hr,
@@ -429,7 +466,7 @@ REGOLITH_ALWAYS_INLINE bool hertz_mindlin_pair(const HertzMindlinCoeffs& c, doub
   const double R = ri * rj / (ri + rj);
   const double m = mi * mj / (mi + mj);
   double fn, ft[3], mr[3];
-  hertz_mindlin_law<Rolling>(c, nx, ny, nz, s, vx, vy, vz, wi[0] - wj[0], wi[1] - wj[1], wi[2] - wj[2], R, m, dt, ht,
+  hertz_mindlin_law<Rolling, Coulomb>(c, nx, ny, nz, s, vx, vy, vz, wi[0] - wj[0], wi[1] - wj[1], wi[2] - wj[2], R, m, dt, ht,
                              hr, fn, ft, mr);
   const double fx = ft[0], fy = ft[1], fz = ft[2], mx = mr[0], my = mr[1], mz = mr[2];
   o.f[0] = fn * nx + fx;
@@ -525,7 +562,7 @@ inline void to_tangent_plane_v(simd::vd& x, simd::vd& y, simd::vd& z, const simd
 }
 }  // namespace detail
 
-template <bool Rolling>
+template <bool Rolling, bool Coulomb = false>
 inline void hertz_mindlin_batch(const HertzMindlinCoeffs& c, HertzMindlinBatch& b, int n, double dt) {
   using namespace simd;
   const int m = b.pad(n);
@@ -560,24 +597,43 @@ inline void hertz_mindlin_batch(const HertzMindlinCoeffs& c, HertzMindlinBatch& 
     detail::to_tangent_plane_v(hx, hy, hz, nx, ny, nz);
     const vd tx = vx - vn * nx, ty = vy - vn * ny, tz = vz - vn * nz;
     const vd kt = ckt * a;
-    const vd gt = cgt * q;
-    vd xx = hx + vdt * tx, xy = hy + vdt * ty, xz = hz + vdt * tz;
-    vd fx = -kt * xx - gt * tx, fy = -kt * xy - gt * ty, fz = -kt * xz - gt * tz;
     const vd flim = mu * fn;
-    const vd fm2 = fx * fx + fy * fy + fz * fz;
-    const auto slide = fm2 > flim * flim;
-    const vd sc = flim / sqrt(select(slide, fm2, one));
-    fx = select(slide, fx * sc, fx);
-    fy = select(slide, fy * sc, fy);
-    fz = select(slide, fz * sc, fz);
-    const vd ikt = one / select(touch, kt, one);
-    xx = select(slide, -(fx + gt * tx) * ikt, xx);
-    xy = select(slide, -(fy + gt * ty) * ikt, xy);
-    xz = select(slide, -(fz + gt * tz) * ikt, xz);
-    store(b.htx + l, xx);
-    store(b.hty + l, xy);
-    store(b.htz + l, xz);
-    // rolling (epsd2)
+    vd fx, fy, fz;
+    if (Coulomb) {  // the elastic force is the history
+      const vd kd = kt * vdt;
+      fx = hx - kd * tx;
+      fy = hy - kd * ty;
+      fz = hz - kd * tz;
+      const vd fm2 = fx * fx + fy * fy + fz * fz;
+      const auto slide = fm2 > flim * flim;
+      const vd sc = flim / sqrt(select(slide, fm2, one));
+      fx = select(slide, fx * sc, fx);
+      fy = select(slide, fy * sc, fy);
+      fz = select(slide, fz * sc, fz);
+      store(b.htx + l, fx);
+      store(b.hty + l, fy);
+      store(b.htz + l, fz);
+    } else {
+      const vd gt = cgt * q;
+      vd xx = hx + vdt * tx, xy = hy + vdt * ty, xz = hz + vdt * tz;
+      fx = -kt * xx - gt * tx;
+      fy = -kt * xy - gt * ty;
+      fz = -kt * xz - gt * tz;
+      const vd fm2 = fx * fx + fy * fy + fz * fz;
+      const auto slide = fm2 > flim * flim;
+      const vd sc = flim / sqrt(select(slide, fm2, one));
+      fx = select(slide, fx * sc, fx);
+      fy = select(slide, fy * sc, fy);
+      fz = select(slide, fz * sc, fz);
+      const vd ikt = one / select(touch, kt, one);
+      xx = select(slide, -(fx + gt * tx) * ikt, xx);
+      xy = select(slide, -(fy + gt * ty) * ikt, xy);
+      xz = select(slide, -(fz + gt * tz) * ikt, xz);
+      store(b.htx + l, xx);
+      store(b.hty + l, xy);
+      store(b.htz + l, xz);
+    }
+    // rolling
     vd mx = zero, my = zero, mz = zero;
     if (rolling) {
       vd gx = load(b.hrx + l), gy = load(b.hry + l), gz = load(b.hrz + l);

@@ -151,8 +151,9 @@ struct GenericLaw {
   }
 };
 
-// Hertz + dashpot + mindlin_history (+ epsd2): hertz_mindlin_pair() of contact/kernel.hpp.
-template <bool Rolling, bool OneMaterial>
+// Hertz + dashpot + mindlin_history or linear_coulomb (+ a rolling spring): hertz_mindlin_pair()
+// of contact/kernel.hpp.
+template <bool Rolling, bool Coulomb, bool OneMaterial>
 struct HertzMindlinLaw {
   const HertzMindlinCoeffs* coeffs;
   int nmat;
@@ -165,7 +166,7 @@ struct HertzMindlinLaw {
                    double dy, double dz, double dist2, double* h, PairOut& o) const {
     const HertzMindlinCoeffs& c = OneMaterial ? coeffs[0] : coeffs[std::size_t(mat[i]) * nmat + mat[j]];
     PairForces r;
-    if (!hertz_mindlin_pair<Rolling>(c, dx, dy, dz, dist2, pi.r, pj.r, ki.m, kj.m, ki.v, ki.w, kj.v, kj.w, dt,
+    if (!hertz_mindlin_pair<Rolling, Coulomb>(c, dx, dy, dz, dist2, pi.r, pj.r, ki.m, kj.m, ki.v, ki.w, kj.v, kj.w, dt,
                                      h + lt, h + (Rolling ? lr : 0), r))
       return false;
     for (int k = 0; k < 3; ++k) {
@@ -447,11 +448,11 @@ struct BatchSink {
 
 // Evaluates a batch and scatters it, in gathering order. Returns the number of touching pairs.
 // Kept out of line: the screening loop that fills batches stays small and in registers.
-template <bool Rolling>
+template <bool Rolling, bool Coulomb>
 __attribute__((noinline)) std::size_t evaluate_batch(const HertzMindlinCoeffs& c, double dt, HertzMindlinBatch& b,
                                                      const std::uint32_t* bi, const std::uint32_t* bj,
                                                      const std::uint32_t* bk, int nb, const BatchSink s) {
-  hertz_mindlin_batch<Rolling>(c, b, nb, dt);
+  hertz_mindlin_batch<Rolling, Coulomb>(c, b, nb, dt);
   std::size_t touching = 0;
   const std::size_t stride = s.stride;
   const int lt = s.lt, lr = s.lr;
@@ -505,12 +506,13 @@ __attribute__((noinline)) std::size_t evaluate_batch(const HertzMindlinCoeffs& c
 }
 }  // namespace
 
-// The Hertz-Mindlin fast path for one material, evaluated in SIMD batches: the rows are screened
-// pair by pair, touching candidates are gathered into a HertzMindlinBatch, and each full batch is
-// evaluated at once (hertz_mindlin_batch) and scattered into forces, torques and history in the
-// order it was gathered.
-template <bool Rolling>
-std::size_t World::pair_rows_batched(long lo, long hi, long own_lo, long own_hi, int tid) {
+// The Hertzian fast path for grains of one material (coefficients c), evaluated in SIMD batches:
+// the rows are screened pair by pair, touching candidates are gathered into a HertzMindlinBatch,
+// and each full batch is evaluated at once (hertz_mindlin_batch) and scattered into forces,
+// torques and history in the order it was gathered.
+template <bool Rolling, bool Coulomb>
+std::size_t World::pair_rows_batched(const HertzMindlinCoeffs& c, long lo, long hi, long own_lo, long own_hi,
+                                     int tid) {
   constexpr int kCap = HertzMindlinBatch::kCapacity;
   static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 must be three packed doubles");
   NeighborList& nl = nlist_;
@@ -521,7 +523,6 @@ std::size_t World::pair_rows_batched(long lo, long hi, long own_lo, long own_hi,
   const double* const R = p_.radius.data();
   ThreadBuffer& tb = tbuf_[tid];
   const KinView kin = tb.kin;
-  const HertzMindlinCoeffs c = fast_coeffs_[0];
   const bool rolling = Rolling && c.mur > 0;
   const double dt = dt_;
   NeighborList::InnerPair* const inner = nlist_.inner_pairs();
@@ -565,7 +566,7 @@ std::size_t World::pair_rows_batched(long lo, long hi, long own_lo, long own_hi,
         b.hrz[l] = h[lr + 2];
       }
     }
-    touching += evaluate_batch<Rolling>(c, dt, b, bi, bj, bk, nb, sink);
+    touching += evaluate_batch<Rolling, Coulomb>(c, dt, b, bi, bj, bk, nb, sink);
     nb = 0;
   };
   for (long li = lo; li < hi; ++li) {
@@ -595,7 +596,8 @@ void World::wall_forces_range(long lo, long hi, int tid, const WallPlaneScreen* 
   const ContactModel& cm = model_;
   const int stride = cm.layout().stride;
   const int lt = cm.layout().tangential, lr = cm.layout().rolling;
-  const bool rolling = cm.rolling == RollingModel::Epsd2;
+  const bool rolling = cm.rolling != RollingModel::None;
+  const bool coulomb = cm.tangential == TangentialModel::LinearCoulomb;
   const std::size_t nmat = std::size_t(materials_.size());
   const double dt = dt_;
   static thread_local std::vector<WallContactPoint> pts;
@@ -690,12 +692,18 @@ void World::wall_forces_range(long lo, long hi, int tid, const WallPlaneScreen* 
           double fn, ft[3], mr[3];
           const HertzMindlinCoeffs& hc = fast[std::size_t(p_.material[i]) * nmat + std::size_t(wall.material)];
           double* h = st.h.data();
-          if (rolling)
-            hertz_mindlin_law<true>(hc, n.x(), n.y(), n.z(), s, vrel.x(), vrel.y(), vrel.z(), wrel.x(), wrel.y(),
-                                    wrel.z(), ri, ki.m, dt, h + lt, h + lr, fn, ft, mr);
+          if (rolling && coulomb)
+            hertz_mindlin_law<true, true>(hc, n.x(), n.y(), n.z(), s, vrel.x(), vrel.y(), vrel.z(), wrel.x(),
+                                          wrel.y(), wrel.z(), ri, ki.m, dt, h + lt, h + lr, fn, ft, mr);
+          else if (rolling)
+            hertz_mindlin_law<true, false>(hc, n.x(), n.y(), n.z(), s, vrel.x(), vrel.y(), vrel.z(), wrel.x(),
+                                           wrel.y(), wrel.z(), ri, ki.m, dt, h + lt, h + lr, fn, ft, mr);
+          else if (coulomb)
+            hertz_mindlin_law<false, true>(hc, n.x(), n.y(), n.z(), s, vrel.x(), vrel.y(), vrel.z(), 0, 0, 0, ri,
+                                           ki.m, dt, h + lt, h, fn, ft, mr);
           else
-            hertz_mindlin_law<false>(hc, n.x(), n.y(), n.z(), s, vrel.x(), vrel.y(), vrel.z(), 0, 0, 0, ri, ki.m, dt,
-                                     h + lt, h, fn, ft, mr);
+            hertz_mindlin_law<false, false>(hc, n.x(), n.y(), n.z(), s, vrel.x(), vrel.y(), vrel.z(), 0, 0, 0, ri,
+                                            ki.m, dt, h + lt, h, fn, ft, mr);
           const Vec3 f(fn * n.x() + ft[0], fn * n.y() + ft[1], fn * n.z() + ft[2]);
           const Vec3 m(mr[0], mr[1], mr[2]);
           p_.f[i] += f;
@@ -870,17 +878,28 @@ void World::compute_forces(bool kick, bool fused) {
     ps.follows = walls_[k]->history_follows();
   }
   const ContactModel& cm = model_;
-  const bool fast = hertz_mindlin_fast_path(cm) && !need_k_lin_ && gap_ == 0;
+  const bool fast = hertz_mindlin_fast_path(cm) && !need_k_lin_ && gap_ == 0 && !settings_.force_general_kernel;
   const int nmat = materials_.size();
   if (fast) {
     fast_coeffs_.resize(std::size_t(nmat) * nmat);
     for (int a = 0; a < nmat; ++a)
-      for (int b = 0; b < nmat; ++b) fast_coeffs_[std::size_t(a) * nmat + b] = HertzMindlinCoeffs::from(cm.pair(a, b));
+      for (int b = 0; b < nmat; ++b) fast_coeffs_[std::size_t(a) * nmat + b] = fast_coeffs(cm, cm.pair(a, b));
   }
   const GenericLaw generic{&cm, p_.material.data(), k_self_.data(), need_k_lin_, dt_, gap_};
-  const bool one_mat = nmat == 1;
+  // The batched pair loop takes one coefficient set: the grains' common material, if they have one
+  // (a wall's material does not count: walls have their own loop).
+  int grain_mat = nmat == 1 ? 0 : -1;
+  if (fast && nmat > 1 && n > 0) {
+    const int* mat = p_.material.data();
+    const int m0 = mat[0];
+    bool same = true;
+    for (std::size_t i = 1; i < std::size_t(n) && same; ++i) same = mat[i] == m0;
+    if (same) grain_mat = m0;
+  }
+  const bool one_mat = grain_mat >= 0;
   const int lt = cm.layout().tangential, lr = cm.layout().rolling;
-  const bool rolling = cm.rolling == RollingModel::Epsd2;
+  const bool rolling = cm.rolling != RollingModel::None;
+  const bool coulomb = cm.tangential == TangentialModel::LinearCoulomb;
   const Vec3 grav = settings_.gravity;
   // the rebuild screens of the next drift can be predicted when nothing moves particles between
   // the kick and the next drift (no clumps) and both lists exist
@@ -921,10 +940,22 @@ void World::compute_forces(bool kick, bool fused) {
       if (fast) {
         const HertzMindlinCoeffs* co = fast_coeffs_.data();
         const int* mat = p_.material.data();
-        if (rolling && one_mat) touching += pair_rows_batched<true>(a, b, lo, hi, tid);
-        else if (rolling) touching += pair_rows(HertzMindlinLaw<true, false>{co, nmat, mat, dt_, lt, lr}, a, b, lo, hi, tid);
-        else if (one_mat) touching += pair_rows_batched<false>(a, b, lo, hi, tid);
-        else touching += pair_rows(HertzMindlinLaw<false, false>{co, nmat, mat, dt_, lt, lr}, a, b, lo, hi, tid);
+        if (one_mat) {
+          const HertzMindlinCoeffs& c = co[std::size_t(grain_mat) * nmat + grain_mat];
+          if (rolling && coulomb) touching += pair_rows_batched<true, true>(c, a, b, lo, hi, tid);
+          else if (rolling) touching += pair_rows_batched<true, false>(c, a, b, lo, hi, tid);
+          else if (coulomb) touching += pair_rows_batched<false, true>(c, a, b, lo, hi, tid);
+          else touching += pair_rows_batched<false, false>(c, a, b, lo, hi, tid);
+        } else {
+          if (rolling && coulomb)
+            touching += pair_rows(HertzMindlinLaw<true, true, false>{co, nmat, mat, dt_, lt, lr}, a, b, lo, hi, tid);
+          else if (rolling)
+            touching += pair_rows(HertzMindlinLaw<true, false, false>{co, nmat, mat, dt_, lt, lr}, a, b, lo, hi, tid);
+          else if (coulomb)
+            touching += pair_rows(HertzMindlinLaw<false, true, false>{co, nmat, mat, dt_, lt, lr}, a, b, lo, hi, tid);
+          else
+            touching += pair_rows(HertzMindlinLaw<false, false, false>{co, nmat, mat, dt_, lt, lr}, a, b, lo, hi, tid);
+        }
       } else {
         touching += pair_rows(generic, a, b, lo, hi, tid);
       }

@@ -46,6 +46,10 @@ struct WorldSettings {
   // Time the phases of each step (World::phase_times()). The fused pass interleaves drift,
   // forces and kick, so a profiled step takes the plain loops (the same bits, somewhat slower).
   bool profile_phases = false;
+  // Evaluate every contact with the general slot kernel (evaluate_contact) even where one of the
+  // Hertzian fast paths covers the composition: the same physics to rounding, several times
+  // slower; on only to check or diagnose the fast paths.
+  bool force_general_kernel = false;
 };
 
 // Wall-clock seconds spent in each phase of step() while WorldSettings::profile_phases is on;
@@ -220,8 +224,8 @@ class World {
   // those go to the thread's buffer.
   template <class Law>
   std::size_t pair_rows(const Law& law, long lo, long hi, long own_lo, long own_hi, int tid);
-  template <bool Rolling>
-  std::size_t pair_rows_batched(long lo, long hi, long own_lo, long own_hi, int tid);
+  template <bool Rolling, bool Coulomb>
+  std::size_t pair_rows_batched(const HertzMindlinCoeffs& c, long lo, long hi, long own_lo, long own_hi, int tid);
 
   // Per-thread accumulators for the rows of one thread's contiguous range that reach particles
   // of other threads: only the window [lo, hi) of such partners is kept, not all N.
