@@ -1,7 +1,7 @@
 // The recycling window of long drives (terrain/bed_window.hpp): it keeps the particle count
-// bounded, moves the end walls with it, keeps ids unique and does not blow the bed up. (The
-// ploughing comparison with a plain long bed is not here: measured in doc/terrain.md, it did not
-// hold 5 %.)
+// bounded, moves the end walls with it, keeps ids unique and does not blow the bed up; the
+// surface it lays down repeats the template slab's. (A wheel driven through a recycled bed:
+// test_bullet_recycled_bed.)
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -69,4 +69,32 @@ TEST(BedWindow, KeepsTheCountBoundedAndMovesItsWalls) {
 TEST(BedWindow, RefusesASlabAsLongAsTheBin) {
   std::unique_ptr<Bed> bed = Bed::prepare(micro_description());
   EXPECT_THROW(BedWindow(*bed, 0.02, 0.005), std::invalid_argument);
+}
+
+TEST(BedWindow, ExtendedSurfaceRepeatsTheTemplateSlab) {
+  std::unique_ptr<Bed> bed = Bed::prepare(micro_description());
+  const double slab = 0.009;
+  BedWindow win(*bed, slab, 0.006);
+  const HeightMap& m0 = bed->initial_height_map();
+  const HeightMap m = win.extended_surface(m0, 0.08);
+  ASSERT_EQ(m.ny, m0.ny);
+  ASSERT_GE(m.x0 + m.nx * m.resolution, 0.08 - 1e-12);
+  const double front = bed->length(), h = m0.resolution;
+  int compared = 0;
+  for (int j = 0; j < m.ny; ++j)
+    for (int i = 0; i < m.nx; ++i) {
+      const double x = m.x0 + (i + 0.5) * h;
+      if (x < front) {  // inside the bin: the initial map itself
+        ASSERT_TRUE(std::isnan(m.at(i, j)) == std::isnan(m0.at(i, j)));
+        if (!std::isnan(m0.at(i, j))) EXPECT_EQ(m.at(i, j), m0.at(i, j));
+        continue;
+      }
+      // k slabs past the front: the cell of the template slab at the same offset into its slab
+      const double into = std::fmod(x - front, slab);
+      const int src = int(std::floor((front - slab + into - m0.x0) / h));
+      if (src < 0 || src >= m0.nx || std::isnan(m0.at(src, j))) continue;
+      EXPECT_EQ(m.at(i, j), m0.at(src, j)) << "cell " << i << ", " << j;
+      ++compared;
+    }
+  EXPECT_GT(compared, 50);
 }

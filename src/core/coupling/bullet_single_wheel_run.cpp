@@ -2,6 +2,7 @@
 // YAML, the run on a loaded bed, the result file and the progress lines.
 #include "coupling/bullet_single_wheel_run.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -16,6 +17,7 @@
 #include "io/vtk.hpp"
 #include "io/yaml_section.hpp"
 #include "terrain/bed.hpp"
+#include "terrain/bed_window.hpp"
 #include "world/world.hpp"
 
 namespace regolith {
@@ -217,12 +219,25 @@ SingleWheelRunResult run_single_wheel(const SingleWheelRunConfig& c, const Singl
     r.dem_dt = bed->world().dt();
     DrivenBodies bodies(bed->world());
     DrivenBodiesGround ground(bodies, bed->wall_material());
-    SingleWheelRig rig(ground, s, bed->initial_height_map(), 0.0);
+    // A long drive on a recycled bed: the window follows the wheel, and sinkage is measured
+    // against the surface the window lays down (the template slab's, repeated).
+    std::unique_ptr<BedWindow> window;
+    HeightMap surface = bed->initial_height_map();
+    if (bed->description().recycling.enabled) {
+      window = std::make_unique<BedWindow>(*bed);
+      const double reach = s.geometry.wheel_radius + (s.grousers.count > 0 ? s.grousers.height : 0.0);
+      const double x0 = s.start_x > 0 ? s.start_x : 1.5 * reach;
+      const double v = carriage_speed_for_slip(s.slip, s.angular_velocity, s.geometry.wheel_radius);
+      surface = window->extended_surface(surface, x0 + std::abs(v) * (s.ramp_time + s.drive_time) + bed->length());
+      r.recycled = true;
+    }
+    SingleWheelRig rig(ground, s, surface, 0.0);
     rig.set_contact_source(&bed->world(), &bodies.wall(ground.body_index(0)));
+    r.max_grains = bed->world().particles().size();
     std::unique_ptr<VtkSeries> vtk;
     if (c.vtk_every > 0 && !c.output_dir.empty()) vtk = std::make_unique<VtkSeries>(c.output_dir + "/vtk_" + c.tag);
     double next_vtk = 0;
-    r.steady = rig.run_to_steady_state([&](const RigSample& x, double f) {
+    const auto on_sample = [&](const RigSample& x, double f) {
       if (vtk && x.time >= next_vtk - 1e-12) {
         vtk->write(bed->world());
         next_vtk += c.vtk_every;
@@ -239,7 +254,20 @@ SingleWheelRunResult run_single_wheel(const SingleWheelRunConfig& c, const Singl
         p.fraction_done = f;
         progress(p);
       }
-    });
+    };
+    while (rig.advance_sample()) {
+      if (window) {
+        window->follow(rig.samples().back().x);
+        r.max_grains = std::max(r.max_grains, bed->world().particles().size());
+      }
+      on_sample(rig.samples().back(), rig.cosim().time() / rig.total_time());
+    }
+    r.steady = rig.steady();
+    if (window) {
+      r.window_shifts = window->shifts();
+      r.window_removed = window->removed();
+      r.window_inserted = window->inserted();
+    }
     r.samples = rig.samples();
     r.simulated_seconds = rig.cosim().time();
     r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -271,6 +299,12 @@ std::string single_wheel_result_yaml(const SingleWheelRunResult& r) {
   e << YAML::Key << "bed" << YAML::Value << r.bed;
   e << YAML::Key << "tag" << YAML::Value << r.tag;
   e << YAML::Key << "grains" << YAML::Value << r.grains;
+  if (r.recycled) {
+    e << YAML::Key << "recycling" << YAML::Value << YAML::BeginMap << YAML::Key << "shifts" << YAML::Value
+      << r.window_shifts << YAML::Key << "removed" << YAML::Value << r.window_removed << YAML::Key << "inserted"
+      << YAML::Value << r.window_inserted << YAML::Key << "max_grains" << YAML::Value << r.max_grains
+      << YAML::EndMap;
+  }
   e << YAML::Key << "gravity_m_s2" << YAML::Value << t(r.gravity);
   e << YAML::Key << "set_slip" << YAML::Value << t(r.set_slip);
   e << YAML::Key << "normal_load_set_n" << YAML::Value << t(r.normal_load_set);

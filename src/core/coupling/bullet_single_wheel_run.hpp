@@ -65,6 +65,10 @@ struct SingleWheelRunResult {
   double simulated_seconds = 0;
   double wall_seconds = 0;     // the run's wall-clock time
   double share_dem = 0, share_bullet = 0, share_exchange = 0;  // of wall_seconds
+  // The bed's recycling window (terrain/bed_window.hpp), when its description enables it: slabs
+  // moved, grains removed behind and inserted ahead, and the most grains the world held.
+  bool recycled = false;
+  std::size_t window_shifts = 0, window_removed = 0, window_inserted = 0, max_grains = 0;
   std::vector<RigSample> samples;
 };
 

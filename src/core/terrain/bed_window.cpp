@@ -1,6 +1,8 @@
 #include "terrain/bed_window.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -50,6 +52,7 @@ BedWindow::BedWindow(Bed& bed, double slab, double behind) : bed_(bed) {
   if (!rear) throw std::logic_error("bed window: wall_x_min is not a plane");
   x_min_ = rear->point().x();
   x_max_ = x_min_ + L;
+  x_front0_ = x_max_;
   for (std::size_t k = 0; k < p.size(); ++k) {
     next_id_ = std::max(next_id_, p.id[k] + 1);
     const double x = p.x[k].x(), r = p.radius[k];
@@ -61,6 +64,24 @@ BedWindow::BedWindow(Bed& bed, double slab, double behind) : bed_(bed) {
     }
   }
   if (tx_.empty()) throw std::invalid_argument("bed window: the front slab holds no whole grain");
+}
+
+HeightMap BedWindow::extended_surface(const HeightMap& initial, double x_end) const {
+  if (initial.nx <= 0 || initial.resolution <= 0) return initial;
+  const double h = initial.resolution;
+  const int nx = std::max(initial.nx, int(std::ceil((x_end - initial.x0) / h)));
+  HeightMap m = initial;
+  m.nx = nx;
+  m.z.assign(std::size_t(nx) * std::size_t(initial.ny), std::numeric_limits<float>::quiet_NaN());
+  for (int j = 0; j < initial.ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      double x = initial.x0 + (i + 0.5) * h;  // cell centre
+      // beyond the original front: the template slab [front - slab, front) repeated
+      if (x >= x_front0_) x = x_front0_ - slab_ + std::fmod(x - x_front0_, slab_);
+      const int src = int(std::floor((x - initial.x0) / h));
+      if (src >= 0 && src < initial.nx) m.z[std::size_t(j) * nx + i] = initial.at(src, j);
+    }
+  return m;
 }
 
 int BedWindow::follow(double x) {

@@ -27,10 +27,9 @@
 #include <vector>
 
 #include "base/types.hpp"
+#include "terrain/bed.hpp"
 
 namespace regolith {
-
-class Bed;
 
 class BedWindow {
  public:
@@ -44,6 +43,12 @@ class BedWindow {
   // Moves the window forward while x - x_min() > behind + slab; returns the slabs moved now.
   int follow(double x);
 
+  // The undisturbed surface of the ground the window will lay down, up to x_end: `initial` (the
+  // bed's initial height map, as prepared) with the template slab's cells repeated beyond the
+  // bin's front at every slab, as follow() inserts the template. What a driver measures sinkage
+  // against on a long drive.
+  HeightMap extended_surface(const HeightMap& initial, double x_end) const;
+
   double x_min() const { return x_min_; }  // rear wall, m
   double x_max() const { return x_max_; }  // front wall, m
   double slab() const { return slab_; }
@@ -56,6 +61,7 @@ class BedWindow {
  private:
   Bed& bed_;
   double slab_ = 0, behind_ = 0, x_min_ = 0, x_max_ = 0;
+  double x_front0_ = 0;         // the bin's front wall as the window was made
   std::vector<Vec3> tx_;        // template positions, x relative to the slab's rear face
   std::vector<double> tr_;      // template radii
   std::vector<Vec3> tv_, tw_;   // template velocities and spins (as prepared: near rest)
