@@ -40,7 +40,7 @@ compaction:                  # a plate pressed down on the deposit, then lifted
 levelling:
   enabled: true              # -, remove the grains whose centre lies above bin.depth, then settle; default true
 recycling:                   # the window that follows a body on long drives (terrain/bed_window.hpp)
-  enabled: false             # -, true: a driver (wheel run, terrain node) makes a BedWindow for long drives; default false
+  enabled: false             # -, true: the single-wheel run (regolith_wheel) follows the wheel with a BedWindow; default false
   window_length: 0           # m, the window is the bin itself: 0 or bin.length; default 0
   slab: 0                    # m moved per shift, < bin.length / 2; 0 = a tenth of bin.length, at least 3 largest grain diameters; default 0
   behind: 0                  # m of bed kept behind the followed point, >= 0; 0 = a quarter of the window; default 0
