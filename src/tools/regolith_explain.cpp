@@ -6,12 +6,18 @@
 //                    [--no-plot] [campaign flags]
 //   regolith_explain --generate DIR --mechanism none|NAME [--strength p] [--confining P1,P2,...]
 //                    [--noise r] [--noise-seed s] [--key FILE] [--config ...] [--set ...] [--processes n]
+//   regolith_explain --generate DIR --test angle_of_repose --mechanism none|NAME [--strength p]
+//                    [--gravities g1,g2,g3] [--grain-sizes d1,d2] [--angle-noise deg] [--noise-seed s]
+//                    [--key FILE] [--config AOR.yaml] [--set ...] [--processes n]
 //
-// SET: a recording-set folder or manifest (data/recordings/FORMAT.md); its triaxial recordings
-//   are simulated at their own conditions. MATERIAL: a material file (read_material_yaml: material,
-//   contact, particle_particle, particle_wall); its physics replaces the protocol configuration's.
-// --config / --set: the triaxial protocol's settings (sample, preparation, shear, run control;
-//   config/protocols/triaxial.yaml's keys or TriaxialConfig parameter names); defaults: built-in.
+// SET: a recording-set folder or manifest (data/recordings/FORMAT.md): a set of triaxial
+//   recordings or a set of angle_of_repose recordings (a set that mixes them, or holds another
+//   test, is refused naming the recording's line); every recording is simulated at its own
+//   conditions. MATERIAL: a material file (read_material_yaml: material, contact,
+//   particle_particle, particle_wall); its physics replaces the protocol configuration's.
+// --config / --set: the protocol's settings (triaxial: sample, preparation, shear, run control,
+//   config/protocols/triaxial.yaml's keys or TriaxialConfig parameter names; angle of repose:
+//   config/protocols/aor.yaml's keys or AorConfig parameter names); defaults: built-in.
 // --free: the baseline's parameters to calibrate (default friction=0.1:1.0).
 // --candidates: library names (default: all): adhesion, rolling_resistance, cementation, clumps,
 //   size_distribution, boundary_friction, stiffness_law, stiffness, damping.
@@ -56,6 +62,9 @@ void usage(std::ostream& o) {
        "                        [--no-plot] [--in-process] [campaign flags]\n"
        "       regolith_explain --generate DIR --mechanism none|NAME [--strength p] [--confining P1,P2,...] [--noise r]\n"
        "                        [--noise-seed s] [--key FILE] [--config ...] [--set ...] [--processes n]\n"
+       "       regolith_explain --generate DIR --test angle_of_repose --mechanism none|NAME [--strength p]\n"
+       "                        [--gravities g1,g2,g3] [--grain-sizes d1,d2] [--angle-noise deg] [--noise-seed s]\n"
+       "                        [--key FILE] [--config AOR.yaml] [--set ...] [--processes n]\n"
        "campaign flags (the analysis's simulations; doc/campaigns.md):\n"
     << campaign::campaign_flags_usage() << "candidates: " << candidate_names() << "\n";
 }
@@ -76,8 +85,8 @@ std::vector<std::string> split(const std::string& s) {
   return out;
 }
 
-bool is_param(const std::string& n) {
-  for (const auto& p : TriaxialConfig::parameter_names())
+bool is_param(const std::string& n, bool aor) {
+  for (const auto& p : aor ? AorConfig::parameter_names() : TriaxialConfig::parameter_names())
     if (p == n) return true;
   return false;
 }
@@ -94,10 +103,11 @@ std::string source_dir() {
 
 int main(int argc, char** argv) {
   try {
-    std::string set, baseline, out, config, generate, key, mechanism = "none";
+    std::string set, baseline, out, config, generate, key, mechanism = "none", test = "triaxial";
     std::vector<std::pair<std::string, std::string>> sets;
     AnalysisOptions o;
     ConcealOptions g;
+    AorConcealOptions ga;
     bool plot = true, in_process = false;
     campaign::CampaignOptions camp;  // --backend, --campaign-dir, --resume, --slurm-*
     for (int i = 1; i < argc; ++i) {
@@ -131,40 +141,70 @@ int main(int argc, char** argv) {
       else if (a == "--fits") o.max_fits = int(number(value(), a));
       else if (a == "--seed") o.seed = std::uint64_t(number(value(), a));
       else if (a == "--alpha") o.alpha = number(value(), a);
-      else if (a == "--processes") o.max_processes = g.max_processes = int(number(value(), a));
+      else if (a == "--processes") o.max_processes = g.max_processes = ga.max_processes = int(number(value(), a));
       else if (a == "--no-plot") plot = false;
       else if (a == "--in-process") in_process = true;
       else if (campaign::parse_campaign_flag(argc, argv, i, camp)) {
       }
       else if (a == "--generate") generate = value();
       else if (a == "--mechanism") mechanism = value();
-      else if (a == "--strength") g.strength = number(value(), a);
+      else if (a == "--strength") g.strength = ga.strength = number(value(), a);
+      else if (a == "--test") test = value();
+      else if (a == "--gravities") {
+        ga.gravities.clear();
+        for (const std::string& s : split(value())) ga.gravities.push_back(number(s, "--gravities"));
+      } else if (a == "--grain-sizes") {
+        ga.grain_sizes.clear();
+        for (const std::string& s : split(value())) ga.grain_sizes.push_back(number(s, "--grain-sizes"));
+      } else if (a == "--angle-noise") ga.angle_noise_deg = number(value(), a);
       else if (a == "--confining") {
         g.confining_stresses.clear();
         for (const std::string& s : split(value())) g.confining_stresses.push_back(number(s, "--confining"));
       } else if (a == "--noise") g.relative_noise = number(value(), a);
-      else if (a == "--noise-seed") g.noise_seed = std::uint64_t(number(value(), a));
+      else if (a == "--noise-seed") g.noise_seed = ga.noise_seed = std::uint64_t(number(value(), a));
       else if (a == "--key") key = value();
       else if (!a.empty() && a[0] == '-') throw std::invalid_argument("unknown option " + a);
       else if (set.empty()) set = a;
       else throw std::invalid_argument("a second recording set '" + a + "' (one is analysed at a time)");
     }
+    // which protocol: the generator's --test, else the one the set asks for
+    if (test != "triaxial" && test != "angle_of_repose")
+      throw std::invalid_argument("--test: '" + test + "' (triaxial or angle_of_repose)");
+    if (generate.empty() && !set.empty()) test = analysis_protocol_of(load_recording_set(set));
+    const bool aor = test == "angle_of_repose";
     // the protocol settings
     YAML::Node root;
     if (!config.empty()) {
       if (!fs::is_regular_file(config)) throw std::invalid_argument("--config: '" + config + "' not found");
       root = YAML::LoadFile(config);
     } else {
-      root = YAML::Load(TriaxialConfig().to_yaml());
+      root = YAML::Load(aor ? AorConfig().to_yaml() : TriaxialConfig().to_yaml());
     }
     std::vector<std::pair<std::string, double>> named;
     for (const auto& [k, v] : sets) {
-      if (is_param(k)) named.emplace_back(k, number(v, "--set " + k));
+      if (is_param(k, aor)) named.emplace_back(k, number(v, "--set " + k));
       else set_dotted_path(root, k, v);
     }
-    TriaxialConfig base = TriaxialConfig::from_yaml(root, config.empty() ? "--set" : config);
-    for (const auto& [k, x] : named) base.set_parameter(k, x);
+    TriaxialConfig base;
+    AorConfig aor_base;
+    if (aor) {
+      aor_base = AorConfig::from_yaml(root, config.empty() ? "--set" : config);
+      for (const auto& [k, x] : named) aor_base.set_parameter(k, x);
+    } else {
+      base = TriaxialConfig::from_yaml(root, config.empty() ? "--set" : config);
+      for (const auto& [k, x] : named) base.set_parameter(k, x);
+    }
     auto progress = [](const std::string& s) { std::cerr << "regolith_explain: " << s << std::endl; };
+    if (!generate.empty() && aor) {
+      ga.base = aor_base;
+      ga.mechanism = mechanism;
+      ga.folder = generate;
+      ga.key_file = key;
+      const AorConcealResult r = generate_concealed_aor(ga);
+      progress("wrote " + r.manifest + " (" + std::to_string(r.runs.size()) + " piles of " +
+               std::to_string(aor_base.particles) + " grains); label in " + r.key_file);
+      return 0;
+    }
     if (!generate.empty()) {
       g.base = base;
       g.mechanism = mechanism;
@@ -181,17 +221,19 @@ int main(int argc, char** argv) {
     o.recording_set = set;
     o.baseline_material = baseline;
     o.base = base;
+    o.aor_base = aor_base;
     o.overrides = named;  // material parameters of --set win over the baseline material's
     o.progress = progress;
     if (!in_process) {
       camp.max_processes = o.max_processes;
       camp.stop = campaign::stop_on_signals();
       o.runner = calibration::triaxial_campaign_runner(camp);
+      o.aor_runner = calibration::campaign_batch_runner(camp);
     }
-    const AnalysisResult r = analyse_triaxial(o);
+    const AnalysisResult r = analyse_recordings(o);
     write_report(r, o, out);
     progress("report in " + out + "/report.md");
-    if (plot) {
+    if (plot && r.protocol == "triaxial") {  // scripts/plot_mismatch.py draws triaxial curves
       const std::string script = source_dir() + "/scripts/plot_mismatch.py";
       if (fs::is_regular_file(script)) {
         const std::string cmd = "/usr/bin/python3 '" + script + "' '" + out + "' >/dev/null 2>&1";

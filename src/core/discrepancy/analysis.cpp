@@ -1,4 +1,5 @@
-// The mismatch analysis pipeline for triaxial sets (see analysis.hpp and doc/mismatch.md).
+// The mismatch analysis pipeline (see analysis.hpp and doc/mismatch.md) and its triaxial protocol
+// adapter; the angle-of-repose adapter is analysis_aor.cpp's.
 #include "discrepancy/analysis.hpp"
 
 #include <Eigen/Dense>
@@ -15,6 +16,7 @@
 #include "calibration/design.hpp"
 #include "calibration/regression.hpp"
 #include "calibration/response_model.hpp"
+#include "discrepancy/protocol.hpp"
 #include "io/yaml_section.hpp"
 
 namespace regolith::discrepancy {
@@ -53,10 +55,137 @@ double compared(const ObservableInfo& o, double v) {
 }
 double observable_units(const ObservableInfo& o, double v) { return o.log_scale ? std::exp(v) : v; }
 
+// ---- the triaxial protocol (resolve_targets, TriaxialConfig, the triaxial batch runner)
+class TriaxialAdapter : public ProtocolAdapter {
+ public:
+  TriaxialAdapter(const AnalysisOptions& o, AnalysisResult& res) : o_(o) {
+    const RecordingSet set = load_recording_set(o_.recording_set);
+    res.manifest = set.manifest_path;
+    TriaxialConfig base = o_.base;
+    if (!o_.baseline_material.empty()) {
+      calibration::MaterialFile mf;
+      try {
+        mf = calibration::read_material_yaml(o_.baseline_material);
+      } catch (const std::exception& e) {
+        throw std::invalid_argument("baseline material: " + std::string(e.what()));
+      }
+      base.material = mf.material;
+      base.contact = mf.contact;
+      base.particle_particle = mf.particle_particle;
+      base.platen = mf.particle_wall;
+      base.membrane = mf.particle_wall;
+      try {
+        base.validate();
+      } catch (const std::invalid_argument& e) {
+        throw std::invalid_argument("baseline material " + o_.baseline_material + ": the triaxial protocol rejects it: " + e.what());
+      }
+      res.material = o_.baseline_material;
+    }
+    for (const auto& [name, value] : o_.overrides) {
+      try {
+        base.set_parameter(name, value);
+      } catch (const std::invalid_argument& e) {
+        throw std::invalid_argument("override " + name + " = " + number_text(value, 6) + ": " + e.what());
+      }
+      res.approximations.push_back("the baseline's " + name + " is set to " + number_text(value, 4) + " for the simulations");
+    }
+    targets_ = resolve_targets(set, base, o_.targets, &res.notes);
+    for (const TriaxialTarget& t : targets_) {
+      ComparedRecording c;
+      c.id = t.id;
+      c.line = t.line;
+      c.conditions = t.conditions;
+      c.measured = t.measured;
+      c.measured_std = t.measured_std;
+      c.approximations = t.approximations;
+      c.curve = {t.curve_strain, t.curve_q, t.curve_ev};
+      recs_.push_back(std::move(c));
+    }
+  }
+  std::string protocol() const override { return "triaxial"; }
+  const std::vector<ObservableInfo>& observables() const override { return triaxial_observables(); }
+  const std::vector<ComparedRecording>& recordings() const override { return recs_; }
+  std::string primary_condition() const override { return "confining_stress_pa"; }
+  std::vector<std::pair<std::string, bool>> trend_variables() const override {
+    return {{"confining_stress_pa", true}, {"gravity_m_s2", false}, {"particle_diameter_m", true}, {"porosity", false}};
+  }
+  std::string condition_text(std::size_t j) const override {
+    return number_text(targets_[j].config.confining_stress / 1e3, 3) + " kPa";
+  }
+  bool bound_aware_screening() const override { return false; }
+  CandidateContext context() const override {
+    CandidateContext ctx;
+    const TriaxialConfig& c0 = targets_.front().config;
+    try {
+      ctx.d50 = c0.size_distribution().d50();
+    } catch (const std::exception&) {
+      ctx.d50 = 0.5 * (c0.d_min + c0.d_max);
+    }
+    ctx.min_confining_stress = 1e300;
+    for (const TriaxialTarget& t : targets_) ctx.min_confining_stress = std::min(ctx.min_confining_stress, t.config.confining_stress);
+    ctx.gravity = c0.gravity;
+    ctx.density = c0.material.density;
+    return ctx;
+  }
+  std::string unavailable(const Candidate& c) const override { return c.unavailable(targets_.front().config); }
+  double off_value(const Candidate& c) const override { return c.off_value(targets_.front().config); }
+  CandidateRange range(const Candidate& c, const CandidateContext& ctx) const override {
+    return c.range(targets_.front().config, ctx);
+  }
+  std::vector<SimulationOutcome> simulate(const std::vector<SimulationRequest>& batch) override {
+    std::vector<SimulationOutcome> out(batch.size());
+    std::vector<TriaxialConfig> configs;
+    std::vector<std::size_t> valid;
+    for (std::size_t i = 0; i < batch.size(); ++i) {
+      const SimulationRequest& r = batch[i];
+      TriaxialConfig c = targets_[r.j].config;
+      try {
+        for (const auto& [name, v] : r.free) c.set_parameter(name, v);
+        if (r.cand) r.cand->apply_triaxial(c, r.p);
+        c.seed = r.seed;
+        c.threads = 1;
+        c.output_dir.clear();
+        c.validate();
+        configs.push_back(c);
+        valid.push_back(i);
+      } catch (const std::exception& e) {
+        out[i].error = e.what();
+      }
+    }
+    const calibration::TriaxialBatchRunner runner = o_.runner ? o_.runner : threaded_triaxial_runner(o_.max_processes);
+    const std::vector<TriaxialResult> res = configs.empty() ? std::vector<TriaxialResult>{} : runner(configs, {});
+    for (std::size_t k = 0; k < valid.size() && k < res.size(); ++k) {
+      SimulationOutcome& s = out[valid[k]];
+      s.ok = res[k].ok;
+      s.error = res[k].error;
+      if (!s.ok) continue;
+      s.obs = simulated_observables(res[k]);
+      for (const TriaxialPoint& p : res[k].curve) {
+        s.curve.strain.push_back(p.axial_strain);
+        s.curve.q.push_back(p.deviatoric_stress);
+        s.curve.ev.push_back(p.volumetric_strain);
+      }
+    }
+    return out;
+  }
+  void record_winner(AnalysisResult& r, const std::vector<std::pair<std::string, double>>& free, const Candidate& c,
+                     double p) const override {
+    TriaxialConfig wc = targets_.front().config;
+    for (const auto& [name, v] : free) wc.set_parameter(name, v);
+    c.apply_triaxial(wc, p);
+    r.winner_config = wc;
+  }
+
+ private:
+  const AnalysisOptions& o_;
+  std::vector<TriaxialTarget> targets_;
+  std::vector<ComparedRecording> recs_;
+};
+
 class Pipeline {
  public:
-  explicit Pipeline(const AnalysisOptions& o) : o_(o) {}
-  AnalysisResult run();
+  Pipeline(const AnalysisOptions& o, ProtocolAdapter& a) : o_(o), a_(a) {}
+  AnalysisResult run(AnalysisResult res);
 
  private:
   void say(const std::string& s) const {
@@ -78,12 +207,18 @@ class Pipeline {
   // LOCO: per item its held-out z
   std::vector<double> heldout(const std::vector<ResponseModel>& models, const std::vector<bool>& have) const;
   std::vector<ResidualRow> residual_rows(const std::vector<std::size_t>& runs) const;
+  std::size_t index_of(const std::string& id) const {
+    for (std::size_t j = 0; j < recs().size(); ++j)
+      if (recs()[j].id == id) return j;
+    return 0;
+  }
+  const std::vector<ComparedRecording>& recs() const { return a_.recordings(); }
   void locate();
   void screen_and_select();
 
   const AnalysisOptions& o_;
+  ProtocolAdapter& a_;
   AnalysisResult res_;
-  std::vector<TriaxialTarget> targets_;
   std::vector<Item> items_;
   std::vector<ParameterRange> free_;
   std::vector<Run> runs_;
@@ -98,61 +233,34 @@ class Pipeline {
 };
 
 void Pipeline::load() {
-  const RecordingSet set = load_recording_set(o_.recording_set);
-  res_.manifest = set.manifest_path;
-  TriaxialConfig base = o_.base;
-  if (!o_.baseline_material.empty()) {
-    calibration::MaterialFile mf;
-    try {
-      mf = calibration::read_material_yaml(o_.baseline_material);
-    } catch (const std::exception& e) {
-      throw std::invalid_argument("baseline material: " + std::string(e.what()));
-    }
-    base.material = mf.material;
-    base.contact = mf.contact;
-    base.particle_particle = mf.particle_particle;
-    base.platen = mf.particle_wall;
-    base.membrane = mf.particle_wall;
-    try {
-      base.validate();
-    } catch (const std::invalid_argument& e) {
-      throw std::invalid_argument("baseline material " + o_.baseline_material + ": the triaxial protocol rejects it: " + e.what());
-    }
-    res_.material = o_.baseline_material;
-  }
-  for (const auto& [name, value] : o_.overrides) {
-    try {
-      base.set_parameter(name, value);
-    } catch (const std::invalid_argument& e) {
-      throw std::invalid_argument("override " + name + " = " + number_text(value, 6) + ": " + e.what());
-    }
-    res_.approximations.push_back("the baseline's " + name + " is set to " + number_text(value, 4) + " for the simulations");
-  }
-  targets_ = resolve_targets(set, base, o_.targets, &res_.notes);
-  for (const TriaxialTarget& t : targets_) {
+  res_.protocol = a_.protocol();
+  res_.condition_name = a_.primary_condition();
+  res_.observables = a_.observables();
+  for (const ComparedRecording& t : recs()) {
     res_.recording_ids.push_back(t.id);
-    res_.confining_stresses.push_back(t.conditions.at("confining_stress_pa"));
+    auto c = t.conditions.find(a_.primary_condition());
+    res_.confining_stresses.push_back(c == t.conditions.end() ? kNaN : c->second);
     for (const std::string& a : t.approximations) res_.approximations.push_back(t.id + ": " + a);
-    res_.measured_curves.push_back({t.curve_strain, t.curve_q, t.curve_ev});
+    res_.measured_curves.push_back(t.curve);
   }
   free_ = o_.free.empty() ? std::vector<ParameterRange>{{"friction", 0.1, 1.0}} : o_.free;
   for (const ParameterRange& p : free_) res_.free_names.push_back(p.name);
-  for (std::size_t j = 0; j < targets_.size(); ++j)
-    for (const ObservableInfo& info : triaxial_observables()) {
-      auto it = targets_[j].measured.find(info.name);
-      if (it == targets_[j].measured.end()) continue;
+  for (std::size_t j = 0; j < recs().size(); ++j)
+    for (const ObservableInfo& info : a_.observables()) {
+      auto it = recs()[j].measured.find(info.name);
+      if (it == recs()[j].measured.end()) continue;
       Item item;
       item.j = j;
       item.o = &info;
       item.meas = compared(info, it->second);
       if (!std::isfinite(item.meas)) continue;
-      const double s = targets_[j].measured_std.at(info.name);
+      const double s = recs()[j].measured_std.at(info.name);
       item.s_meas = info.log_scale ? s / std::fabs(it->second) : s;
-      // provisional simulation scatter until the re-runs say (5 % / 0.002)
-      const double prov = info.log_scale ? 0.05 : 0.002;
+      // provisional simulation scatter until the re-runs say (5 % / 0.002 unless the observable names one)
+      const double prov = info.provisional_sim_std > 0 ? info.provisional_sim_std : info.log_scale ? 0.05 : 0.002;
       item.sigma = std::sqrt(item.s_meas * item.s_meas + prov * prov);
       items_.push_back(item);
-      res_.item_recording.push_back(targets_[j].id);
+      res_.item_recording.push_back(recs()[j].id);
       res_.item_observable.push_back(info.name);
     }
   for (int s = 0; s < o_.design_seeds; ++s) design_seeds_.push_back(o_.seed + std::uint64_t(s));
@@ -162,41 +270,27 @@ void Pipeline::load() {
 
 std::vector<std::size_t> Pipeline::execute(std::vector<Run> batch, const std::string& phase) {
   const auto t0 = Clock::now();
-  std::vector<TriaxialConfig> configs;
-  std::vector<std::size_t> idx, valid;
+  std::vector<SimulationRequest> reqs;
+  std::vector<std::size_t> idx;
   for (Run& r : batch) {
-    TriaxialConfig c = targets_[r.j].config;
-    try {
-      for (std::size_t i = 0; i < free_.size(); ++i) c.set_parameter(free_[i].name, r.x[Eigen::Index(i)]);
-      if (r.cand) r.cand->apply_triaxial(c, r.p);
-      c.seed = r.seed;
-      c.threads = 1;
-      c.output_dir.clear();
-      c.validate();
-      configs.push_back(c);
-      valid.push_back(runs_.size());
-    } catch (const std::exception& e) {
-      r.error = e.what();
-    }
+    SimulationRequest q;
+    q.j = r.j;
+    for (std::size_t i = 0; i < free_.size(); ++i) q.free.emplace_back(free_[i].name, r.x[Eigen::Index(i)]);
+    q.cand = r.cand;
+    q.p = r.p;
+    q.seed = r.seed;
+    reqs.push_back(q);
     idx.push_back(runs_.size());
     runs_.push_back(std::move(r));
   }
-  say(phase + ": " + std::to_string(configs.size()) + " simulations");
-  const calibration::TriaxialBatchRunner runner =
-      o_.runner ? o_.runner : threaded_triaxial_runner(o_.max_processes);
-  const std::vector<TriaxialResult> out = configs.empty() ? std::vector<TriaxialResult>{} : runner(configs, {});
-  for (std::size_t k = 0; k < valid.size() && k < out.size(); ++k) {
-    Run& r = runs_[valid[k]];
+  say(phase + ": " + std::to_string(reqs.size()) + " simulations");
+  std::vector<SimulationOutcome> out = reqs.empty() ? std::vector<SimulationOutcome>{} : a_.simulate(reqs);
+  for (std::size_t k = 0; k < idx.size() && k < out.size(); ++k) {
+    Run& r = runs_[idx[k]];
     r.ok = out[k].ok;
     r.error = out[k].error;
-    if (r.ok) {
-      r.obs = simulated_observables(out[k]);
-      for (const TriaxialPoint& p : out[k].curve) {
-        r.curve.strain.push_back(p.axial_strain);
-        r.curve.q.push_back(p.deviatoric_stress);
-        r.curve.ev.push_back(p.volumetric_strain);
-      }
-    }
+    r.obs = std::move(out[k].obs);
+    r.curve = std::move(out[k].curve);
   }
   std::size_t failed = 0;
   for (std::size_t i : idx)
@@ -293,7 +387,7 @@ Pipeline::Fit Pipeline::solve(const std::vector<ResponseModel>& models, const st
 
 std::vector<double> Pipeline::heldout(const std::vector<ResponseModel>& models, const std::vector<bool>& have) const {
   std::vector<double> z(items_.size(), kNaN);
-  for (std::size_t j = 0; j < targets_.size(); ++j) {
+  for (std::size_t j = 0; j < recs().size(); ++j) {
     const Fit f = solve(models, have, j, true);
     for (std::size_t it = 0; it < items_.size(); ++it)
       if (items_[it].j == j) z[it] = f.z[it];
@@ -334,10 +428,11 @@ std::vector<ResidualRow> Pipeline::residual_rows(const std::vector<std::size_t>&
       ++n;
     }
     ResidualRow row;
-    row.recording = targets_[item.j].id;
+    row.recording = recs()[item.j].id;
     row.observable = item.o->name;
     row.part = item.o->part;
-    row.condition = targets_[item.j].conditions.at("confining_stress_pa");
+    const auto cond = recs()[item.j].conditions.find(a_.primary_condition());
+    row.condition = cond == recs()[item.j].conditions.end() ? kNaN : cond->second;
     row.measured = observable_units(*item.o, item.meas);
     if (!n) {
       row.simulated = row.z = row.sigma = kNaN;

@@ -1,5 +1,7 @@
 #pragma once
-// The mismatch analysis of a triaxial recording set against a baseline model (doc/mismatch.md):
+// The mismatch analysis of a recording set against a baseline model (doc/mismatch.md), for
+// triaxial sets and angle-of-repose sets; one pipeline (analysis.cpp) over a protocol adapter
+// (protocol.hpp: the recordings at their conditions, the observables, the simulations):
 //
 //   baseline  the baseline's free parameters (default: friction) calibrated on all recordings at
 //             once, each recording simulated at its own conditions: a factorial design, one
@@ -29,6 +31,7 @@
 #include <string>
 #include <vector>
 
+#include "calibration/aor_calibration.hpp"
 #include "calibration/inverse.hpp"
 #include "calibration/parameter_space.hpp"
 #include "calibration/triaxial_calibration.hpp"
@@ -41,6 +44,10 @@ struct AnalysisOptions {
   std::string recording_set;                      // folder or manifest.yaml
   std::string baseline_material;                  // material file (calibration::read_material_yaml); "" = base as is
   TriaxialConfig base;                            // protocol settings: sample, preparation, run control
+  // The angle-of-repose protocol's settings (method, geometry, particle count, run control) for
+  // angle_of_repose sets; the baseline material's physics and each recording's conditions replace
+  // theirs.
+  AorConfig aor_base;
   // TriaxialConfig parameters set after the baseline material is applied (e.g. a softer
   // youngs_modulus for a practical time step); the report lists them.
   std::vector<std::pair<std::string, double>> overrides;
@@ -56,16 +63,21 @@ struct AnalysisOptions {
   std::uint64_t seed = 101;                       // first packing seed (then seed + 1, ...)
   int max_processes = 0;                          // runs at once (0 = number of CPUs)
   calibration::TriaxialBatchRunner runner;        // empty = runs in threads of this process
+  calibration::AorBatchRunner aor_runner;         // angle of repose; empty = threads of this process
+  double assumed_angle_std_deg = 1.0;             // an angle without angle_of_repose_deg_std: this
   calibration::InverseOptions inverse;
   std::string output_dir;                         // runs.csv etc. (the report is report.hpp's)
   std::function<void(const std::string&)> progress;  // one line per step
-  // std::invalid_argument naming the option: unknown candidate, bad ranges, counts.
+  // std::invalid_argument naming the option: unknown candidate, bad ranges, counts (free
+  // parameters against the triaxial protocol's names).
   void validate() const;
+  // The same for an angle-of-repose analysis (free parameters against AorConfig's names).
+  void validate_aor() const;
 };
 
 struct ResidualRow {
   std::string recording, observable, part;
-  double condition = 0;                 // confining stress (Pa)
+  double condition = 0;                 // the primary condition: confining stress (Pa) | gravity (m/s^2)
   double measured = 0, simulated = 0;   // observable units
   double sigma = 0;                     // combined noise in the compared units (log for stresses)
   double z = 0;                         // (measured - simulated) / sigma in the compared units
@@ -100,6 +112,9 @@ struct PhaseTime { std::string phase; double seconds = 0; std::size_t runs = 0; 
 struct AnalysisResult {
   bool ok = false;
   std::string message;
+  std::string protocol = "triaxial";    // triaxial | angle_of_repose
+  std::string condition_name = "confining_stress_pa";  // what ResidualRow::condition is
+  std::vector<ObservableInfo> observables;  // compared, in sim_scatter's order
   std::string verdict;                  // nothing_missing | <candidate name> | unexplained
   std::string sentence;                 // locate: what deviates, how, with numbers
   std::string conclusion;               // the answer in a sentence
@@ -107,7 +122,7 @@ struct AnalysisResult {
   std::vector<std::string> free_names;
   std::vector<double> free_values, free_lo, free_hi;   // baseline calibration
   std::vector<std::string> item_recording, item_observable;  // residual items
-  std::vector<double> sim_scatter;      // per observable of triaxial_observables() (compared units; NaN: none)
+  std::vector<double> sim_scatter;      // per observable of `observables` (compared units; NaN: none)
   std::vector<ResidualRow> before, after;             // re-simulated baseline / winner
   std::vector<double> baseline_heldout_z;
   double baseline_chi2 = 0, baseline_p = 0, baseline_aic = 0, baseline_heldout_rms = 0, baseline_heldout_chi2 = 0;
@@ -118,26 +133,40 @@ struct AnalysisResult {
   std::string winner;                   // "" unless verdict is a candidate
   double strength = 0;
   std::vector<double> winner_free_values;
-  TriaxialConfig winner_config;         // base with the winner at the first recording's conditions
+  TriaxialConfig winner_config;         // base with the winner at the first recording's conditions (triaxial)
+  AorConfig winner_aor_config;          // the same for an angle-of-repose analysis
   std::vector<std::string> approximations, notes;
   std::vector<PhaseTime> timings;
   std::size_t runs = 0, failed_runs = 0;
   double seconds = 0;
-  // curves for the plots: per recording, measured and simulated (before / after, design seed)
+  // curves for the plots: per recording, measured and simulated (before / after, design seed);
+  // triaxial: axial strain, q, volumetric strain; angle of repose: radius, surface height (ev empty)
   struct Curve { std::vector<double> strain, q, ev; };
   std::vector<Curve> measured_curves, before_curves, after_curves;
   std::vector<std::string> recording_ids;
-  std::vector<double> confining_stresses;
+  std::vector<double> confining_stresses;  // per recording, the primary condition (condition_name)
 };
 
 // Throws std::invalid_argument (options), RecordingError (set: file, line, key) and
 // std::runtime_error / std::invalid_argument naming the baseline material file when it does not
 // load. Failed simulations do not throw: they are counted, and too few good runs give ok = false.
 AnalysisResult analyse_triaxial(const AnalysisOptions& options);
+// The angle-of-repose analysis of a set's angle_of_repose recordings (the same pipeline; the
+// observable is the angle, the conditions gravity, grain size and the apparatus; doc/mismatch.md).
+// Throws as analyse_triaxial does (RecordingError for a set without angle_of_repose recordings).
+AnalysisResult analyse_angle_of_repose(const AnalysisOptions& options);
+// The analysis the set asks for: triaxial for a set of triaxial recordings, angle of repose for a
+// set of angle_of_repose recordings. A set that mixes them, or that holds a recording of a test
+// the analysis does not simulate, is refused with a RecordingError naming the manifest, the
+// recording's line and the key `test`.
+AnalysisResult analyse_recordings(const AnalysisOptions& options);
+// "triaxial" or "angle_of_repose": what analyse_recordings runs for this set (same refusals).
+std::string analysis_protocol_of(const RecordingSet& set);
 
 // Upper tail of the chi-square distribution with dof degrees of freedom at x.
 double chi_square_p_value(double x, int dof);
 // A batch runner that runs the configurations in up to `threads` threads of this process.
 calibration::TriaxialBatchRunner threaded_triaxial_runner(int threads);
+calibration::AorBatchRunner threaded_aor_runner(int threads);
 
 }  // namespace regolith::discrepancy

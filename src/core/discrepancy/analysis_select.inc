@@ -20,18 +20,16 @@ std::string fixed(double x, int d) {
 }
 std::string pretty(const std::string& observable) {
   std::string s = observable;
-  for (const char* suf : {"_pa", "_1_s"})
+  for (const char* suf : {"_pa", "_1_s", "_deg"})
     if (s.size() > std::string(suf).size() && s.compare(s.size() - std::string(suf).size(), std::string::npos, suf) == 0)
       s.resize(s.size() - std::string(suf).size());
   std::replace(s.begin(), s.end(), '_', ' ');
   return s;
 }
-std::string stress_text(double pa) { return number_text(pa / 1e3, 3) + " kPa"; }
 
 void Pipeline::locate() {
   // trends of z per observable over the condition variables that vary
-  const std::vector<std::pair<std::string, bool>> vars = {
-      {"confining_stress_pa", true}, {"gravity_m_s2", false}, {"particle_diameter_m", true}, {"porosity", false}};
+  const std::vector<std::pair<std::string, bool>> vars = a_.trend_variables();
   std::ostringstream sentence;
   int deviating = 0;
   double chi2 = 0;
@@ -43,7 +41,7 @@ void Pipeline::locate() {
     }
   res_.dof = std::max(1, n - int(free_.size()));
   res_.baseline_p = chi_square_p_value(chi2, res_.dof);
-  for (const ObservableInfo& info : triaxial_observables()) {
+  for (const ObservableInfo& info : a_.observables()) {
     std::vector<const ResidualRow*> rows;
     for (const ResidualRow& r : res_.before)
       if (r.observable == info.name && std::isfinite(r.z)) rows.push_back(&r);
@@ -53,8 +51,8 @@ void Pipeline::locate() {
     for (const auto& [var, logv] : vars) {
       std::vector<double> v, z;
       for (const ResidualRow* r : rows) {
-        const TriaxialTarget* t = nullptr;
-        for (const TriaxialTarget& tt : targets_)
+        const ComparedRecording* t = nullptr;
+        for (const ComparedRecording& tt : recs())
           if (tt.id == r->recording) t = &tt;
         if (!t || !t->conditions.count(var)) break;
         const double x = t->conditions.at(var);
@@ -89,18 +87,27 @@ void Pipeline::locate() {
       }
     if (zmax <= 2 || !worst) continue;
     ++deviating;
-    // lowest and highest confining stress of this observable
+    // the recordings at the lowest and highest value of the condition the residual follows (the
+    // primary condition when no variable varies)
+    auto value_of = [&](const ResidualRow* r) {
+      if (best.variable.empty()) return r->condition;
+      const auto& c = recs()[index_of(r->recording)].conditions;
+      const auto f = c.find(best.variable);
+      return f == c.end() ? r->condition : f->second;
+    };
     const ResidualRow* lo = rows.front();
     const ResidualRow* hi = rows.front();
     for (const ResidualRow* r : rows) {
-      if (r->condition < lo->condition) lo = r;
-      if (r->condition > hi->condition) hi = r;
+      if (value_of(r) < value_of(lo)) lo = r;
+      if (value_of(r) > value_of(hi)) hi = r;
     }
     auto at = [&](const ResidualRow* r) {
       const bool logs = info.log_scale;
       const double rel = logs ? r->simulated / r->measured - 1 : r->simulated - r->measured;
-      std::string s = (logs ? pct(rel) : number_text(std::fabs(rel), 2)) + (rel < 0 ? " below" : " above") +
-                      " the measurement at " + stress_text(r->condition) + " (z = " + fixed(r->z, 1) + ")";
+      const bool degrees = info.name.size() > 4 && info.name.compare(info.name.size() - 4, 4, "_deg") == 0;
+      std::string s = (logs ? pct(rel) : number_text(std::fabs(rel), 2) + (degrees ? " deg" : "")) +
+                      (rel < 0 ? " below" : " above") +
+                      " the measurement at " + a_.condition_text(index_of(r->recording)) + " (z = " + fixed(r->z, 1) + ")";
       return s;
     };
     sentence << "The simulated " << pretty(info.name) << " (" << info.part << ") is " << at(lo);
@@ -130,9 +137,9 @@ void Pipeline::locate() {
   while (!res_.sentence.empty() && res_.sentence.back() == ' ') res_.sentence.pop_back();
 }
 
-AnalysisResult Pipeline::run() {
+AnalysisResult Pipeline::run(AnalysisResult res) {
   const auto t0 = Clock::now();
-  o_.validate();
+  res_ = std::move(res);
   load();
   const std::size_t k = free_.size();
   const ParameterSpace fspace(free_);
@@ -142,7 +149,7 @@ AnalysisResult Pipeline::run() {
   {
     std::vector<Run> batch;
     for (Eigen::Index r = 0; r < design.runs(); ++r)
-      for (std::size_t j = 0; j < targets_.size(); ++j)
+      for (std::size_t j = 0; j < recs().size(); ++j)
         for (std::uint64_t s : design_seeds_) {
           Run run;
           run.j = j;
@@ -163,7 +170,7 @@ AnalysisResult Pipeline::run() {
   // ---- noise: the answer re-run at every seed
   {
     std::vector<Run> batch;
-    for (std::size_t j = 0; j < targets_.size(); ++j)
+    for (std::size_t j = 0; j < recs().size(); ++j)
       for (std::uint64_t s : all_seeds_) {
         Run run;
         run.j = j;
@@ -173,10 +180,10 @@ AnalysisResult Pipeline::run() {
       }
     resim_runs_ = execute(batch, "noise (baseline at other packing seeds)");
   }
-  for (const ObservableInfo& info : triaxial_observables()) {
+  for (const ObservableInfo& info : a_.observables()) {
     double pooled = 0;
     int dof = 0;
-    for (std::size_t j = 0; j < targets_.size(); ++j) {
+    for (std::size_t j = 0; j < recs().size(); ++j) {
       std::vector<double> v;
       for (std::size_t r : resim_runs_)
         if (runs_[r].ok && runs_[r].j == j && runs_[r].obs.count(info.name)) {
@@ -208,7 +215,7 @@ AnalysisResult Pipeline::run() {
   theta0_ = f0.point;
   // the "before" table: the re-runs (at the provisional answer), all seeds
   res_.before = residual_rows(resim_runs_);
-  for (std::size_t j = 0; j < targets_.size(); ++j) {
+  for (std::size_t j = 0; j < recs().size(); ++j) {
     AnalysisResult::Curve c;
     for (std::size_t r : resim_runs_)
       if (runs_[r].j == j && runs_[r].seed == design_seeds_.front() && runs_[r].ok) c = runs_[r].curve;
@@ -225,19 +232,7 @@ AnalysisResult Pipeline::run() {
 void Pipeline::screen_and_select() {
   const std::size_t k = free_.size();
   const std::size_t m = items_.size();
-  CandidateContext ctx;
-  {
-    const TriaxialConfig& c0 = targets_.front().config;
-    try {
-      ctx.d50 = c0.size_distribution().d50();
-    } catch (const std::exception&) {
-      ctx.d50 = 0.5 * (c0.d_min + c0.d_max);
-    }
-    ctx.min_confining_stress = 1e300;
-    for (const TriaxialTarget& t : targets_) ctx.min_confining_stress = std::min(ctx.min_confining_stress, t.config.confining_stress);
-    ctx.gravity = c0.gravity;
-    ctx.density = c0.material.density;
-  }
+  const CandidateContext ctx = a_.context();
   std::vector<std::string> names = o_.candidates;
   if (names.empty())
     for (const Candidate& c : candidate_library()) names.push_back(c.name);
@@ -251,9 +246,23 @@ void Pipeline::screen_and_select() {
   }
   // scale J's columns by the free ranges so that the projection is well conditioned
   for (std::size_t i = 0; i < k; ++i) J.col(Eigen::Index(i)) *= (free_[i].hi - free_[i].lo);
+  // Bound-aware screening (the angle of repose: one observable per recording, so a mechanism that
+  // shifts every angle alike is parallel to the friction direction): a free parameter the
+  // baseline drove to a bound of its range cannot move further, so its direction is not projected
+  // out; what it could still do inward is left to the fit, which judges every candidate.
+  std::vector<Eigen::Index> keep;
+  for (std::size_t i = 0; i < k; ++i) {
+    const double span = free_[i].hi - free_[i].lo, x = theta0_[Eigen::Index(i)];
+    const bool at_bound = x <= free_[i].lo + 1e-3 * span || x >= free_[i].hi - 1e-3 * span;
+    if (!(a_.bound_aware_screening() && at_bound)) keep.push_back(Eigen::Index(i));
+    else res_.notes.push_back("screening: " + free_[i].name + " is at a bound of its range (" + number_text(x, 4) +
+                              "); its direction is not projected out of the signatures");
+  }
+  Eigen::MatrixXd Jk(J.rows(), Eigen::Index(keep.size()));
+  for (std::size_t i = 0; i < keep.size(); ++i) Jk.col(Eigen::Index(i)) = J.col(keep[i]);
   auto project = [&](const Eigen::VectorXd& v) -> Eigen::VectorXd {
-    if (k == 0) return v;
-    return v - J * J.colPivHouseholderQr().solve(v);
+    if (Jk.cols() == 0) return v;
+    return v - Jk * Jk.colPivHouseholderQr().solve(v);
   };
   const Eigen::VectorXd rp = project(r);
   const bool beyond_noise = res_.baseline_p < o_.alpha;
@@ -265,21 +274,21 @@ void Pipeline::screen_and_select() {
     const Candidate* c = find_candidate(nm);
     CandidateOutcome out;
     out.name = nm;
-    const std::string why = c->unavailable(targets_.front().config);
+    const std::string why = a_.unavailable(*c);
     if (!why.empty()) {
       out.status = "unavailable";
       out.why = why;
       res_.candidates.push_back(out);
       continue;
     }
-    Screen s{c, c->off_value(targets_.front().config), 0, c->range(targets_.front().config, ctx), {}};
+    Screen s{c, a_.off_value(*c), 0, a_.range(*c, ctx), {}};
     s.value = c->discrete ? 1.0 : s.off + c->screening_fraction * (s.range.hi - s.off);
     screens.push_back(s);
   }
   std::vector<std::size_t> screen_first;
   for (const Screen& s : screens) {
     screen_first.push_back(batch.size());
-    for (std::size_t j = 0; j < targets_.size(); ++j)
+    for (std::size_t j = 0; j < recs().size(); ++j)
       for (std::uint64_t seed : design_seeds_) {
         Run run;
         run.j = j;
@@ -293,7 +302,7 @@ void Pipeline::screen_and_select() {
   }
   const std::vector<std::size_t> sidx = execute(batch, "screening (" + std::to_string(screens.size()) + " candidates)");
   for (std::size_t a = 0; a < screens.size(); ++a)
-    for (std::size_t b = 0; b < targets_.size() * design_seeds_.size(); ++b) screens[a].runs.push_back(sidx[screen_first[a] + b]);
+    for (std::size_t b = 0; b < recs().size() * design_seeds_.size(); ++b) screens[a].runs.push_back(sidx[screen_first[a] + b]);
   std::vector<CandidateOutcome> screened;
   for (const Screen& s : screens) {
     CandidateOutcome out;
@@ -384,7 +393,7 @@ void Pipeline::screen_and_select() {
     const calibration::Design& where = c->discrete ? calibration::full_factorial(ParameterSpace(free_), o_.baseline_levels) : pts;
     for (Eigen::Index r0 = 0; r0 < where.runs(); ++r0)
       for (double p : levels)
-        for (std::size_t j = 0; j < targets_.size(); ++j)
+        for (std::size_t j = 0; j < recs().size(); ++j)
           for (std::uint64_t seed : design_seeds_) {
             Run run;
             run.j = j;
@@ -497,7 +506,7 @@ void Pipeline::screen_and_select() {
     Eigen::VectorXd x = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(k));
     for (std::size_t i = 0; i < k; ++i) x[Eigen::Index(i)] = w.free_values[i];
     std::vector<Run> batch2;
-    for (std::size_t j = 0; j < targets_.size(); ++j)
+    for (std::size_t j = 0; j < recs().size(); ++j)
       for (std::uint64_t seed : all_seeds_) {
         Run run;
         run.j = j;
@@ -509,11 +518,10 @@ void Pipeline::screen_and_select() {
       }
     after_runs = execute(batch2, "refit " + c->name + " re-simulated");
     res_.after = residual_rows(after_runs);
-    TriaxialConfig wc = targets_.front().config;
-    for (std::size_t i = 0; i < k; ++i) wc.set_parameter(free_[i].name, w.free_values[i]);
-    c->apply_triaxial(wc, w.strength);
-    res_.winner_config = wc;
-    for (std::size_t j = 0; j < targets_.size(); ++j) {
+    std::vector<std::pair<std::string, double>> fv_named;
+    for (std::size_t i = 0; i < k; ++i) fv_named.emplace_back(free_[i].name, w.free_values[i]);
+    a_.record_winner(res_, fv_named, *c, w.strength);
+    for (std::size_t j = 0; j < recs().size(); ++j) {
       AnalysisResult::Curve cv;
       for (std::size_t rr : after_runs)
         if (runs_[rr].j == j && runs_[rr].seed == design_seeds_.front() && runs_[rr].ok) cv = runs_[rr].curve;
@@ -539,8 +547,19 @@ void Pipeline::screen_and_select() {
 }  // namespace
 
 AnalysisResult analyse_triaxial(const AnalysisOptions& options) {
-  Pipeline p(options);
-  return p.run();
+  options.validate();
+  AnalysisResult res;
+  TriaxialAdapter a(options, res);
+  Pipeline p(options, a);
+  return p.run(std::move(res));
+}
+
+AnalysisResult analyse_angle_of_repose(const AnalysisOptions& options) {
+  options.validate_aor();
+  AnalysisResult res;
+  std::unique_ptr<ProtocolAdapter> a = make_aor_adapter(options, res);
+  Pipeline p(options, *a);
+  return p.run(std::move(res));
 }
 
 }  // namespace regolith::discrepancy

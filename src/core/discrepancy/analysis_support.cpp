@@ -79,16 +79,90 @@ calibration::TriaxialBatchRunner threaded_triaxial_runner(int threads) {
   };
 }
 
-void AnalysisOptions::validate() const {
-  if (recording_set.empty()) throw std::invalid_argument("recording_set: empty (a folder or manifest.yaml is needed)");
+calibration::AorBatchRunner threaded_aor_runner(int threads) {
+  return [threads](const std::vector<AorConfig>& configs, const AorBatchProgressFn& progress) {
+    std::vector<AorResult> out(configs.size());
+    int n = threads > 0 ? threads : int(std::max(1u, std::thread::hardware_concurrency()));
+    n = std::max(1, std::min<int>(n, int(configs.size())));
+    std::atomic<std::size_t> next{0};
+    auto work = [&]() {
+      for (std::size_t i = next++; i < configs.size(); i = next++) {
+        AorProgressFn p;
+        if (progress) p = [&progress, i](const AorProgress& a) { progress(i, a); };
+        try {
+          configs[i].validate();
+          out[i] = run_angle_of_repose(configs[i], p);  // a failed run comes back with ok = false
+        } catch (const std::exception& e) {
+          out[i].ok = false;
+          out[i].error = e.what();
+        }
+      }
+    };
+    std::vector<std::thread> pool;
+    for (int t = 1; t < n; ++t) pool.emplace_back(work);
+    work();
+    for (std::thread& t : pool) t.join();
+    return out;
+  };
+}
+
+namespace {
+
+// The options' checks that do not depend on the protocol.
+void validate_common(const AnalysisOptions& o) {
+  if (o.recording_set.empty()) throw std::invalid_argument("recording_set: empty (a folder or manifest.yaml is needed)");
   std::set<std::string> seen;
-  for (std::size_t i = 0; i < candidates.size(); ++i) {
-    const std::string& c = candidates[i];
+  for (std::size_t i = 0; i < o.candidates.size(); ++i) {
+    const std::string& c = o.candidates[i];
     if (!find_candidate(c))
       throw std::invalid_argument("candidates[" + std::to_string(i) + "]: unknown mechanism '" + c + "'; known: " +
                                   candidate_names());
     if (!seen.insert(c).second) throw std::invalid_argument("candidates[" + std::to_string(i) + "]: '" + c + "' given twice");
   }
+  if (o.baseline_levels < 3) throw std::invalid_argument("baseline_levels: " + std::to_string(o.baseline_levels) + " (needs >= 3)");
+  if (o.design_seeds < 1) throw std::invalid_argument("design_seeds: " + std::to_string(o.design_seeds) + " (needs >= 1)");
+  if (o.noise_seeds < 1) throw std::invalid_argument("noise_seeds: " + std::to_string(o.noise_seeds) + " (needs >= 1)");
+  if (o.max_fits < 0) throw std::invalid_argument("max_fits: negative");
+  if (!(o.alpha > 0 && o.alpha < 1)) throw std::invalid_argument("alpha: " + number_text(o.alpha, 6) + " (needs (0, 1))");
+  if (!(o.min_aic_gain >= 0)) throw std::invalid_argument("min_aic_gain: must be >= 0");
+  if (o.max_processes < 0) throw std::invalid_argument("max_processes: negative");
+}
+
+}  // namespace
+
+void AnalysisOptions::validate_aor() const {
+  validate_common(*this);
+  std::set<std::string> fseen;
+  for (std::size_t i = 0; i < free.size(); ++i) {
+    const calibration::ParameterRange& p = free[i];
+    const std::string label = "free[" + std::to_string(i) + "] '" + p.name + "'";
+    const auto names = AorConfig::parameter_names();
+    if (std::find(names.begin(), names.end(), p.name) == names.end())
+      throw std::invalid_argument(label + ": unknown parameter of the angle-of-repose protocol");
+    if (p.name == "gravity" || p.name == "d50" || p.name == "particles")
+      throw std::invalid_argument(label + ": a condition of the recordings or of the protocol, not a parameter");
+    if (!fseen.insert(p.name).second) throw std::invalid_argument(label + ": given twice");
+    if (!(std::isfinite(p.lo) && std::isfinite(p.hi) && p.lo < p.hi))
+      throw std::invalid_argument(label + ": needs finite lo < hi (" + number_text(p.lo, 6) + ", " + number_text(p.hi, 6) + ")");
+    for (double v : {p.lo, p.hi}) {
+      AorConfig c = aor_base;
+      try {
+        c.set_parameter(p.name, v);
+      } catch (const std::invalid_argument& e) {
+        throw std::invalid_argument(label + ": " + number_text(v, 6) + " rejected: " + e.what());
+      }
+    }
+  }
+  if (!(assumed_angle_std_deg > 0)) throw std::invalid_argument("assumed_angle_std_deg: must be > 0");
+  try {
+    aor_base.validate();
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("aor_base: ") + e.what());
+  }
+}
+
+void AnalysisOptions::validate() const {
+  validate_common(*this);
   std::set<std::string> fseen;
   for (std::size_t i = 0; i < free.size(); ++i) {
     const calibration::ParameterRange& p = free[i];
@@ -110,13 +184,6 @@ void AnalysisOptions::validate() const {
       }
     }
   }
-  if (baseline_levels < 3) throw std::invalid_argument("baseline_levels: " + std::to_string(baseline_levels) + " (needs >= 3)");
-  if (design_seeds < 1) throw std::invalid_argument("design_seeds: " + std::to_string(design_seeds) + " (needs >= 1)");
-  if (noise_seeds < 1) throw std::invalid_argument("noise_seeds: " + std::to_string(noise_seeds) + " (needs >= 1)");
-  if (max_fits < 0) throw std::invalid_argument("max_fits: negative");
-  if (!(alpha > 0 && alpha < 1)) throw std::invalid_argument("alpha: " + number_text(alpha, 6) + " (needs (0, 1))");
-  if (!(min_aic_gain >= 0)) throw std::invalid_argument("min_aic_gain: must be >= 0");
-  if (max_processes < 0) throw std::invalid_argument("max_processes: negative");
   if (!(targets.sample_scale >= 0 && targets.sample_scale <= 1))
     throw std::invalid_argument("sample_scale: " + number_text(targets.sample_scale, 6) + " (needs [0, 1])");
   if (!(targets.particle_scale >= 0)) throw std::invalid_argument("particle_scale: negative");

@@ -22,6 +22,13 @@ double force_scale(const CandidateContext& c) { return c.min_confining_stress * 
 
 bool is_linear_normal(const TriaxialConfig& c) { return c.contact.normal != "hertz"; }
 
+// The angle of repose's force scale: the weight of a d50 grain at the lowest gravity of the
+// recordings. The adhesion range reaches 10 x that weight at its top (a granular Bond number of
+// 10 at the most cohesive condition: a strongly cohesive pile), so that the mechanism's signature
+// falls with gravity and grain size as the Bond number does.
+double aor_weight(const CandidateContext& c) { return c.density * kPiLocal / 6 * std::pow(c.d50, 3) * c.gravity; }
+constexpr double kAorMaxBond = 10;
+
 std::vector<Candidate> make_library() {
   std::vector<Candidate> lib;
   {
@@ -64,13 +71,33 @@ std::vector<Candidate> make_library() {
       m["particle_particle"]["adhesive_distance"] = number_text(f.particle_particle.adhesive_distance);
     };
     a.describe = [](double p) { return "adhesion strength " + num(p) + " (surface energy J/m^2 for JKR)"; };
+    a.aor_range = [](const AorConfig& b, const CandidateContext& c) {
+      if (b.contact.normal != "hertz") return CandidateRange{0, std::max(1.0, kAorMaxBond * c.gravity / 9.81)};
+      return CandidateRange{0, kAorMaxBond * aor_weight(c) / (1.5 * kPiLocal * 2 * 0.25 * c.d50)};
+    };
+    a.aor_off_value = [](const AorConfig&) { return 0.0; };
+    a.aor_unavailable = [](const AorConfig& b) -> std::string {
+      if (b.contact.adhesion != "none") return "the baseline already has adhesion (" + b.contact.adhesion + ")";
+      return "";
+    };
+    a.apply_aor = [](AorConfig& c, double p) {
+      if (p <= 0) return;
+      if (c.contact.normal != "hertz") {
+        c.contact.adhesion = "weight_fraction";
+        c.particle_particle.adhesive_force_fraction = p;
+        c.particle_particle.adhesive_distance = 0.05 * c.size_distribution().d50();
+      } else {
+        c.contact.adhesion = "jkr";
+        c.particle_particle.surface_energy = p;
+      }
+    };
     lib.push_back(a);
   }
   {
     Candidate r;
     r.name = "rolling_resistance";
     r.physics = "rolling resistance (the usual stand-in for grain shape and surface roughness)";
-    r.parameter = "rolling_friction (-), EPSD2 law";
+    r.parameter = "rolling_friction (-), EPSD2 law (triaxial), linear spring with limit (angle of repose)";
     r.switch_on = "contact.rolling = epsd2, particle_particle.rolling_friction = p";
     r.screening_fraction = 0.4;
     r.range = [](const TriaxialConfig&, const CandidateContext&) { return CandidateRange{0, 0.6}; };
@@ -89,6 +116,22 @@ std::vector<Candidate> make_library() {
       m["particle_particle"]["rolling_friction"] = number_text(f.particle_particle.rolling_friction);
     };
     r.describe = [](double p) { return "rolling friction " + num(p); };
+    r.aor_range = [](const AorConfig&, const CandidateContext&) { return CandidateRange{0, 0.6}; };
+    r.aor_off_value = [](const AorConfig& b) { return b.contact.rolling == "none" ? 0.0 : b.particle_particle.rolling_friction; };
+    // A rolling law at zero rolling friction (the AoR protocol's default composition) is no
+    // rolling resistance: the mechanism can still be switched on by its coefficient.
+    r.aor_unavailable = [](const AorConfig& b) -> std::string {
+      if (b.contact.rolling != "none" && b.particle_particle.rolling_friction > 0)
+        return "the baseline already has rolling resistance (" + b.contact.rolling + ", rolling friction " +
+               num(b.particle_particle.rolling_friction) + ")";
+      return "";
+    };
+    // the AoR protocol's rolling law (seed 001: linear spring with a Coulomb-like limit)
+    r.apply_aor = [](AorConfig& c, double p) {
+      if (p <= 0) return;
+      if (c.contact.rolling == "none") c.contact.rolling = "linear_spring_limit";
+      c.particle_particle.rolling_friction = p;
+    };
     lib.push_back(r);
   }
   {
@@ -117,6 +160,12 @@ std::vector<Candidate> make_library() {
       m["bond"] = YAML::Load(f.bond.to_yaml());
     };
     b.describe = [](double p) { return "bond strength " + num(p / 1e3) + " kPa"; };
+    b.aor_range = [](const AorConfig&, const CandidateContext&) { return CandidateRange{0, 1}; };
+    b.aor_off_value = [](const AorConfig&) { return 0.0; };
+    b.aor_unavailable = [](const AorConfig&) -> std::string {
+      return "the angle-of-repose protocol forms no bonds (the pile is poured, not consolidated)";
+    };
+    b.apply_aor = [](AorConfig&, double) {};
     lib.push_back(b);
   }
   {
@@ -134,6 +183,15 @@ std::vector<Candidate> make_library() {
     k.apply_triaxial = [](TriaxialConfig&, double) {};
     k.patch_material = [](YAML::Node&, const TriaxialConfig&, double) {};
     k.describe = [](double) { return std::string("clumps"); };
+    k.aor_range = [](const AorConfig&, const CandidateContext&) { return CandidateRange{0, 1}; };
+    k.aor_off_value = [](const AorConfig&) { return 0.0; };
+    k.aor_unavailable = [](const AorConfig& b) -> std::string {
+      return b.shape == "sphere" ? "" : "the baseline's grains are already clumps (" + b.shape + ")";
+    };
+    // FJS-1's general clump template (config/clumps/), scaled to the equivalent diameter d50
+    k.apply_aor = [](AorConfig& c, double p) {
+      if (p >= 0.5) c.shape = "config/clumps/fjs1_general.yaml";
+    };
     lib.push_back(k);
   }
   {
@@ -164,6 +222,16 @@ std::vector<Candidate> make_library() {
       m["particles"]["size_distribution"] = psd;
     };
     s.describe = [](double w) { return "size half-width w = " + num(w); };
+    s.aor_range = [](const AorConfig&, const CandidateContext&) { return CandidateRange{0, 0.45}; };
+    s.aor_off_value = [](const AorConfig&) { return 0.0; };  // monodisperse d50
+    s.aor_unavailable = [](const AorConfig& b) -> std::string {
+      return b.size_distribution_yaml.empty() ? "" : "the baseline already has a size distribution (particles.size_distribution)";
+    };
+    s.apply_aor = [](AorConfig& c, double w) {
+      if (w <= 0) return;
+      c.size_distribution_yaml = "{type: uniform, units: m, min: " + number_text(c.d50 * (1 - w)) + ", max: " +
+                                 number_text(c.d50 * (1 + w)) + "}";
+    };
     lib.push_back(s);
   }
   {
@@ -181,6 +249,13 @@ std::vector<Candidate> make_library() {
     w.apply_triaxial = [](TriaxialConfig& c, double p) { c.set_parameter("wall_friction", p); };
     w.patch_material = [](YAML::Node& m, const TriaxialConfig&, double p) { m["particle_wall"]["friction"] = number_text(p); };
     w.describe = [](double p) { return "boundary friction " + num(p); };
+    w.aor_range = [](const AorConfig&, const CandidateContext&) { return CandidateRange{0, 0.6}; };
+    w.aor_off_value = [](const AorConfig& b) { return b.particle_wall.friction; };
+    w.aor_unavailable = [](const AorConfig& b) -> std::string {
+      return b.particle_wall.friction > 0.3 ? "the baseline's plate and walls already have friction " + num(b.particle_wall.friction)
+                                            : "";
+    };
+    w.apply_aor = [](AorConfig& c, double p) { c.set_parameter("wall_friction", p); };
     lib.push_back(w);
   }
   {
@@ -203,6 +278,17 @@ std::vector<Candidate> make_library() {
     };
     l.patch_material = [](YAML::Node& m, const TriaxialConfig& f, double) { m["contact"]["normal"] = f.contact.normal; };
     l.describe = [](double p) { return std::string(p >= 0.5 ? "the other stiffness law" : "the baseline's law"); };
+    l.aor_range = [](const AorConfig&, const CandidateContext&) { return CandidateRange{0, 1}; };
+    l.aor_off_value = [](const AorConfig&) { return 0.0; };
+    l.aor_unavailable = [](const AorConfig& b) -> std::string {
+      if (b.contact.adhesion == "jkr") return "JKR adhesion needs the Hertz law";
+      if (b.contact.tangential == "mindlin_deresiewicz") return "Mindlin-Deresiewicz needs the Hertz law";
+      return "";
+    };
+    l.apply_aor = [](AorConfig& c, double p) {
+      if (p < 0.5) return;
+      c.contact.normal = c.contact.normal == "hertz" ? "linear_dashpot" : "hertz";
+    };
     lib.push_back(l);
   }
   {
@@ -221,6 +307,10 @@ std::vector<Candidate> make_library() {
       m["material"]["youngs_modulus"] = number_text(f.material.youngs_modulus);
     };
     e.describe = [](double p) { return "Young's modulus x " + num(p); };
+    e.aor_range = [](const AorConfig&, const CandidateContext&) { return CandidateRange{0.25, 4.0}; };
+    e.aor_off_value = [](const AorConfig&) { return 1.0; };
+    e.aor_unavailable = [](const AorConfig&) -> std::string { return ""; };
+    e.apply_aor = [](AorConfig& c, double p) { c.material.youngs_modulus *= p; };
     lib.push_back(e);
   }
   {
@@ -237,6 +327,10 @@ std::vector<Candidate> make_library() {
     d.apply_triaxial = [](TriaxialConfig& c, double p) { c.particle_particle.restitution = p; };
     d.patch_material = [](YAML::Node& m, const TriaxialConfig&, double p) { m["particle_particle"]["restitution"] = number_text(p); };
     d.describe = [](double p) { return "restitution " + num(p); };
+    d.aor_range = [](const AorConfig&, const CandidateContext&) { return CandidateRange{0.1, 0.95}; };
+    d.aor_off_value = [](const AorConfig& b) { return b.particle_particle.restitution; };
+    d.aor_unavailable = [](const AorConfig&) -> std::string { return ""; };
+    d.apply_aor = [](AorConfig& c, double p) { c.particle_particle.restitution = p; };
     lib.push_back(d);
   }
   return lib;

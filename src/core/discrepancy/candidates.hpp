@@ -1,8 +1,9 @@
 #pragma once
 // The candidate library of the mismatch analysis: one table, one entry per mechanism the engine
 // can switch on in a protocol configuration. Adding a mechanism is one entry in candidates.cpp:
-// its parameter, the range it is searched over, how it is switched on in a TriaxialConfig and in
-// a material file, and why it cannot be used with a given baseline (if it cannot).
+// its parameter, the range it is searched over, how it is switched on in a TriaxialConfig, in an
+// AorConfig (angle of repose) and in a material file, and why it cannot be used with a given
+// baseline (if it cannot).
 //
 // Each candidate has one continuous parameter p (the "strength"); p = off_value leaves the
 // baseline unchanged. One-sided mechanisms (adhesion, rolling resistance, bonds, boundary
@@ -13,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "protocols/angle_of_repose.hpp"
 #include "protocols/triaxial.hpp"
 
 namespace YAML {
@@ -23,9 +25,9 @@ namespace regolith::discrepancy {
 
 // What a range depends on: the scale of the forces in the recordings' tests.
 struct CandidateContext {
-  double d50 = 0;                   // m, median grain diameter of the simulated sample
-  double min_confining_stress = 0;  // Pa, lowest confining stress of the recordings
-  double gravity = 9.81;            // m/s^2
+  double d50 = 0;                   // m, median grain diameter of the simulated sample (AoR: the smallest of the recordings)
+  double min_confining_stress = 0;  // Pa, lowest confining stress of the recordings (0 for AoR)
+  double gravity = 9.81;            // m/s^2 (AoR: the lowest of the recordings)
   double density = 2650;            // kg/m^3, grain density
 };
 
@@ -49,6 +51,13 @@ struct Candidate {
   std::function<void(TriaxialConfig&, double p)> apply_triaxial;
   // The same change in a material file (read_material_yaml layout) loaded as a YAML node.
   std::function<void(YAML::Node& material, const TriaxialConfig& fitted, double p)> patch_material;
+  // The angle-of-repose side: the same mechanism in an AorConfig. In a pile the force scale is a
+  // grain's weight (no confining stress), so the ranges that scale with a force use the weight of
+  // a d50 grain at the lowest gravity of the recordings.
+  std::function<CandidateRange(const AorConfig&, const CandidateContext&)> aor_range;
+  std::function<double(const AorConfig&)> aor_off_value;
+  std::function<std::string(const AorConfig&)> aor_unavailable;  // "" = can be switched on
+  std::function<void(AorConfig&, double p)> apply_aor;
   // The strength as a person reads it, e.g. "surface energy 2.1 J/m^2".
   std::function<std::string(double p)> describe;
 };

@@ -1,6 +1,7 @@
 // Concealed-data generator (see conceal.hpp).
 #include "discrepancy/conceal.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -110,6 +111,97 @@ ConcealResult generate_concealed_triaxial(const ConcealOptions& o) {
     << "friction: " << n(o.base.particle_particle.friction) << "\nseed: " << o.base.seed << "\nnoise_seed: " << o.noise_seed
     << "\nrelative_noise: " << n(o.relative_noise) << "\nstrain_noise: " << n(o.strain_noise) << "\n"
     << "particles: " << res.runs.front().particles << "\n";
+  write_file_atomically(res.key_file, k.str(), "concealed key");
+  return res;
+}
+
+AorConcealResult generate_concealed_aor(const AorConcealOptions& o) {
+  if (o.folder.empty()) throw std::invalid_argument("folder: empty");
+  auto distinct = [](std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return std::size_t(std::unique(v.begin(), v.end()) - v.begin());
+  };
+  const std::vector<double> sizes = o.grain_sizes.empty() ? std::vector<double>{o.base.d50, 1.5 * o.base.d50} : o.grain_sizes;
+  if (distinct(o.gravities) < 3)
+    throw std::invalid_argument("gravities: " + std::to_string(distinct(o.gravities)) +
+                                " distinct given; a concealed angle-of-repose set needs at least 3");
+  if (distinct(sizes) < 2)
+    throw std::invalid_argument("grain_sizes: " + std::to_string(distinct(sizes)) +
+                                " distinct given; a concealed angle-of-repose set needs at least 2");
+  for (std::size_t i = 0; i < o.gravities.size(); ++i)
+    if (!(o.gravities[i] > 0)) throw std::invalid_argument("gravities[" + std::to_string(i) + "]: must be > 0");
+  for (std::size_t i = 0; i < sizes.size(); ++i)
+    if (!(sizes[i] > 0)) throw std::invalid_argument("grain_sizes[" + std::to_string(i) + "]: must be > 0");
+  if (!(o.angle_noise_deg >= 0)) throw std::invalid_argument("angle_noise_deg: must be >= 0");
+  const Candidate* cand = nullptr;
+  if (o.mechanism != "none") {
+    cand = find_candidate(o.mechanism);
+    if (!cand) throw std::invalid_argument("mechanism: unknown '" + o.mechanism + "'; known: none, " + candidate_names());
+    const std::string why = cand->aor_unavailable ? cand->aor_unavailable(o.base) : "not available in the angle-of-repose protocol";
+    if (!why.empty()) throw std::invalid_argument("mechanism: " + o.mechanism + " cannot be switched on: " + why);
+  }
+  std::vector<AorConfig> configs;
+  for (double g : o.gravities)
+    for (double d : sizes) {
+      AorConfig c = o.base;
+      c.set_parameter("gravity", g);
+      c.set_parameter("d50", d);
+      if (o.scale_apparatus) {
+        const double f = d / o.base.d50;
+        for (double* x : {&c.funnel_outlet_diameter, &c.funnel_top_diameter, &c.funnel_cone_height, &c.funnel_cylinder_height,
+                          &c.funnel_height, &c.plate_diameter, &c.cylinder_diameter, &c.cylinder_height})
+          *x *= f;
+        c.lift_speed *= std::sqrt(f);
+      }
+      if (cand) cand->apply_aor(c, o.strength);
+      c.output_dir.clear();
+      try {
+        c.validate();
+      } catch (const std::invalid_argument& e) {
+        throw std::invalid_argument("the pile at gravity " + n(g) + " m/s^2, d50 " + n(d) + " m cannot be simulated: " + e.what());
+      }
+      configs.push_back(c);
+    }
+  const calibration::AorBatchRunner runner = o.runner ? o.runner : threaded_aor_runner(o.max_processes);
+  AorConcealResult res;
+  res.runs = runner(configs, {});
+  for (std::size_t i = 0; i < res.runs.size(); ++i)
+    if (!res.runs[i].ok || !std::isfinite(res.runs[i].angle_deg))
+      throw std::runtime_error("concealed pile at gravity " + n(configs[i].gravity) + " m/s^2, d50 " + n(configs[i].d50) +
+                               " m failed: " + res.runs[i].error);
+  fs::create_directories(o.folder);
+  Normal noise{o.noise_seed};
+  std::ostringstream m;
+  m << "material: " << o.material << "\n"
+    << "source: synthetic laboratory (" << o.base.method << " angle of repose), " << o.gravities.size() << " gravities x "
+    << sizes.size() << " grain sizes\n"
+    << "recordings:\n";
+  for (std::size_t i = 0; i < res.runs.size(); ++i) {
+    const AorConfig& c = configs[i];
+    const std::string id = "aor-" + std::to_string(i + 1);
+    const double angle = res.runs[i].angle_deg + o.angle_noise_deg * noise();
+    m << "  - id: " << id << "\n    test: angle_of_repose\n"
+      << "    conditions: {gravity_m_s2: " << n(c.gravity) << ", particle_diameter_m: " << n(c.d50) << ", method: " << c.method
+      << ", plate_diameter_m: " << n(c.plate_diameter);
+    if (c.method == "cylinder_lift")
+      m << ", cylinder_diameter_m: " << n(c.cylinder_diameter) << ", lift_speed_m_s: " << n(c.lift_speed);
+    else
+      m << ", funnel_outlet_diameter_m: " << n(c.funnel_outlet_diameter) << ", funnel_height_m: " << n(c.funnel_height);
+    m << "}\n    measured: {angle_of_repose_deg: " << n(angle);
+    if (o.angle_noise_deg > 0) m << ", angle_of_repose_deg_std: " << n(o.angle_noise_deg);
+    m << "}\n";
+  }
+  res.manifest = (fs::path(o.folder) / "manifest.yaml").string();
+  write_file_atomically(res.manifest, m.str(), "concealed manifest");
+  res.key_file = o.key_file.empty() ? fs::path(o.folder).lexically_normal().string() + ".key.yaml" : o.key_file;
+  std::ostringstream k;
+  k << "# The label of a concealed recording set: what made it. The analysis never reads this file.\n"
+    << "set: " << o.folder << "\ntest: angle_of_repose\nmechanism: " << o.mechanism << "\nstrength: " << n(o.strength) << "\n"
+    << "parameter: " << (cand ? cand->parameter : std::string("-")) << "\n"
+    << "friction: " << n(o.base.particle_particle.friction) << "\nseed: " << o.base.seed << "\nnoise_seed: " << o.noise_seed
+    << "\nangle_noise_deg: " << n(o.angle_noise_deg) << "\nparticles: " << o.base.particles << "\nangles_deg: [";
+  for (std::size_t i = 0; i < res.runs.size(); ++i) k << (i ? ", " : "") << n(res.runs[i].angle_deg);
+  k << "]\n";
   write_file_atomically(res.key_file, k.str(), "concealed key");
   return res;
 }

@@ -25,6 +25,9 @@ struct ObservableInfo {
   std::string name;
   std::string part;  // initial stiffness | pre-peak | peak | softening / residual | dilatancy
   bool log_scale = false;
+  // The simulation scatter assumed (compared units) until the re-runs measure it; 0: 5 % for
+  // log-scale observables, 0.002 otherwise.
+  double provisional_sim_std = 0;
 };
 const std::vector<ObservableInfo>& triaxial_observables();
 const ObservableInfo* find_observable(const std::string& name);

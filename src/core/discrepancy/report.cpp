@@ -36,8 +36,41 @@ std::string from_folder(const std::string& path, const fs::path& dir) { return p
 
 void write(const fs::path& p, const std::string& text) { write_file_atomically(p.string(), text, "mismatch report"); }
 
+// The winner's physics, whichever protocol found it.
+struct WinnerPhysics {
+  Material material;
+  ContactModelSpec contact;
+  Interaction particle_particle, particle_wall;
+  std::string bond_yaml;          // "" = none (the AoR protocol has no bonds)
+  std::string size_distribution;  // AoR: a size distribution the winner switched on ("" = none)
+  std::string shape;              // AoR: a clump template the winner switched on ("" = spheres)
+};
+WinnerPhysics winner_physics(const AnalysisResult& r) {
+  WinnerPhysics w;
+  if (r.protocol == "angle_of_repose") {
+    const AorConfig& c = r.winner_aor_config;
+    w.material = c.material;
+    w.contact = c.contact;
+    w.particle_particle = c.particle_particle;
+    w.particle_wall = c.particle_wall;
+    w.size_distribution = c.size_distribution_yaml;
+    if (c.shape != "sphere") w.shape = c.shape;
+  } else {
+    const TriaxialConfig& c = r.winner_config;
+    w.material = c.material;
+    w.contact = c.contact;
+    w.particle_particle = c.particle_particle;
+    w.particle_wall = c.platen;
+    w.bond_yaml = c.bond.to_yaml();
+  }
+  return w;
+}
+const std::vector<ObservableInfo>& observables_of(const AnalysisResult& r) {
+  return r.observables.empty() ? triaxial_observables() : r.observables;
+}
+
 std::string material_yaml(const AnalysisResult& r, const AnalysisOptions& o, const fs::path& dir) {
-  const TriaxialConfig& c = r.winner_config;
+  const WinnerPhysics c = winner_physics(r);
   YAML::Emitter e;
   e << YAML::Comment("Material with the mechanism the mismatch analysis found switched on and refitted "
                      "(regolith_explain). Load it with regolith::calibration::read_material_yaml.");
@@ -46,7 +79,10 @@ std::string material_yaml(const AnalysisResult& r, const AnalysisOptions& o, con
   emit_material(e, c.material);
   YAML::Node base;
   if (!o.baseline_material.empty()) base = YAML::LoadFile(o.baseline_material);
-  if (base && base["particles"]) e << YAML::Key << "particles" << YAML::Value << base["particles"];
+  YAML::Node particles = base && base["particles"] ? YAML::Clone(base["particles"]) : YAML::Node();
+  if (!c.size_distribution.empty()) particles["size_distribution"] = YAML::Load(c.size_distribution);
+  if (!c.shape.empty()) particles["shape"] = c.shape;
+  if (particles) e << YAML::Key << "particles" << YAML::Value << particles;
   e << YAML::Key << "contact" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "normal" << YAML::Value
     << c.contact.normal << YAML::Key << "damping" << YAML::Value << c.contact.damping << YAML::Key << "tangential"
     << YAML::Value << c.contact.tangential << YAML::Key << "rolling" << YAML::Value << c.contact.rolling << YAML::Key
@@ -54,8 +90,8 @@ std::string material_yaml(const AnalysisResult& r, const AnalysisOptions& o, con
   e << YAML::Key << "particle_particle" << YAML::Value;
   emit_interaction(e, c.particle_particle);
   e << YAML::Key << "particle_wall" << YAML::Value;
-  emit_interaction(e, c.platen);
-  e << YAML::Key << "bond" << YAML::Value << YAML::Load(c.bond.to_yaml());
+  emit_interaction(e, c.particle_wall);
+  if (!c.bond_yaml.empty()) e << YAML::Key << "bond" << YAML::Value << YAML::Load(c.bond_yaml);
   e << YAML::Key << "mismatch" << YAML::Value << YAML::BeginMap;
   e << YAML::Key << "baseline" << YAML::Value
     << (o.baseline_material.empty() ? std::string("(base configuration)") : from_folder(o.baseline_material, dir));
@@ -78,7 +114,7 @@ void write_report(const AnalysisResult& r, const AnalysisOptions& o, const std::
   // ---- residuals.csv
   {
     std::ostringstream s;
-    s << "recording,observable,part,confining_stress_pa,measured,simulated_before,sigma_before,z_before,"
+    s << "recording,observable,part," << r.condition_name << ",measured,simulated_before,sigma_before,z_before,"
          "simulated_after,sigma_after,z_after,heldout_z_before,heldout_z_after\n";
     const CandidateOutcome* w = r.candidates.empty() || r.candidates.front().status != "winner" ? nullptr : &r.candidates.front();
     for (std::size_t i = 0; i < r.before.size(); ++i) {
@@ -121,11 +157,13 @@ void write_report(const AnalysisResult& r, const AnalysisOptions& o, const std::
   // ---- curves.csv
   {
     std::ostringstream s;
-    s << "recording,confining_stress_pa,which,axial_strain,deviatoric_stress_pa,volumetric_strain\n";
+    if (r.protocol == "angle_of_repose") s << "recording," << r.condition_name << ",which,radius_m,height_m\n";
+    else s << "recording," << r.condition_name << ",which,axial_strain,deviatoric_stress_pa,volumetric_strain\n";
     auto put = [&](std::size_t j, const char* which, const AnalysisResult::Curve& c) {
       for (std::size_t i = 0; i < c.strain.size(); ++i)
         s << r.recording_ids[j] << "," << t(r.confining_stresses[j]) << "," << which << "," << t(c.strain[i], 6) << ","
-          << t(c.q[i], 6) << "," << (i < c.ev.size() ? t(c.ev[i], 6) : "") << "\n";
+          << t(c.q[i], 6) << (r.protocol == "angle_of_repose" ? std::string() : "," + (i < c.ev.size() ? t(c.ev[i], 6) : std::string()))
+          << "\n";
     };
     for (std::size_t j = 0; j < r.recording_ids.size(); ++j) {
       if (j < r.measured_curves.size()) put(j, "measured", r.measured_curves[j]);
@@ -140,6 +178,7 @@ void write_report(const AnalysisResult& r, const AnalysisOptions& o, const std::
     YAML::Emitter e;
     e << YAML::BeginMap;
     e << YAML::Key << "recording_set" << YAML::Value << from_folder(r.manifest, dir);
+    e << YAML::Key << "protocol" << YAML::Value << r.protocol;
     e << YAML::Key << "baseline_material" << YAML::Value << from_folder(r.material, dir);
     e << YAML::Key << "verdict" << YAML::Value << r.verdict;
     e << YAML::Key << "winner" << YAML::Value << r.winner;
@@ -157,8 +196,8 @@ void write_report(const AnalysisResult& r, const AnalysisOptions& o, const std::
     e << YAML::Key << "after" << YAML::Value << YAML::BeginMap << YAML::Key << "chi2" << YAML::Value << r.after_chi2
       << YAML::Key << "heldout_rms_z" << YAML::Value << r.after_heldout_rms << YAML::EndMap;
     e << YAML::Key << "simulation_scatter" << YAML::Value << YAML::BeginMap;
-    for (std::size_t i = 0; i < triaxial_observables().size() && i < r.sim_scatter.size(); ++i)
-      if (std::isfinite(r.sim_scatter[i])) e << YAML::Key << triaxial_observables()[i].name << YAML::Value << r.sim_scatter[i];
+    for (std::size_t i = 0; i < observables_of(r).size() && i < r.sim_scatter.size(); ++i)
+      if (std::isfinite(r.sim_scatter[i])) e << YAML::Key << observables_of(r)[i].name << YAML::Value << r.sim_scatter[i];
     e << YAML::EndMap;
     e << YAML::Key << "candidates" << YAML::Value << YAML::BeginSeq;
     for (const CandidateOutcome& c : r.candidates) {
@@ -222,11 +261,16 @@ void write_report(const AnalysisResult& r, const AnalysisOptions& o, const std::
     m << "\nBaseline chi-square " << f(r.baseline_chi2, 1) << " (surrogate), p = " << t(r.baseline_p, 2)
       << " (re-simulated); held-out rms z " << f(r.baseline_heldout_rms, 2);
     if (!r.winner.empty()) m << " -> " << f(r.after_heldout_rms, 2) << " with " << r.winner << "; the improved material is `material.yaml`";
-    m << ".\n\n## Noise model\n\nMeasured std: the recording's `*_std`, else estimated from its series (rms second "
-         "difference / sqrt 6), else assumed. Simulation scatter (pooled std over recordings of re-runs at other packing seeds; "
-         "log units for stresses):\n\n";
-    for (std::size_t i = 0; i < triaxial_observables().size() && i < r.sim_scatter.size(); ++i)
-      if (std::isfinite(r.sim_scatter[i])) m << "- " << triaxial_observables()[i].name << ": " << t(r.sim_scatter[i], 3) << "\n";
+    if (r.protocol == "angle_of_repose")
+      m << ".\n\n## Noise model\n\nMeasured std: the recording's `angle_of_repose_deg_std`, else the standard error of the "
+           "slope of its profile series, else assumed. Simulation scatter (pooled std over recordings of re-runs at other "
+           "packing seeds, degrees):\n\n";
+    else
+      m << ".\n\n## Noise model\n\nMeasured std: the recording's `*_std`, else estimated from its series (rms second "
+           "difference / sqrt 6), else assumed. Simulation scatter (pooled std over recordings of re-runs at other packing seeds; "
+           "log units for stresses):\n\n";
+    for (std::size_t i = 0; i < observables_of(r).size() && i < r.sim_scatter.size(); ++i)
+      if (std::isfinite(r.sim_scatter[i])) m << "- " << observables_of(r)[i].name << ": " << t(r.sim_scatter[i], 3) << "\n";
     m << "\nThe fits use quadratic response surfaces over the free parameters and each candidate's strength (a low-order "
          "surrogate of the simulation, so that a few tens of runs serve the whole analysis).\n\n## Approximations\n\n";
     if (r.approximations.empty()) m << "None: every recording's conditions were applied as recorded.\n";
