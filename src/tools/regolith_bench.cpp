@@ -1,6 +1,7 @@
 // regolith_bench: the reference speed benchmark (shared/bench/liggghts/README.md), ROS-free.
 //
 //   regolith_bench --n N --threads T [--work DIR] [--warm 1000] [--steps 4000] [--prepare]
+//                  [--clumps TEMPLATE.yaml]
 //
 // Column collapse: N monodisperse spheres (d = 1.5 mm, rho = 2900) inserted at random without
 // overlap into a cylinder of radius 12 mm (N/5000)^(1/3) standing on a plate, fill height
@@ -11,6 +12,16 @@
 // and times --steps steps at dt = 6.5 us, skin 0.75 mm. Contact law, particle-particle and
 // particle-plate alike: hertz + restitution (e = 0.3) + mindlin_history (friction 0.5) + epsd2
 // (rolling friction 0.3), E = 45 MPa, nu = 0.3. Prints `particle_steps_per_s <value>` last.
+//
+// --clumps TEMPLATE.yaml: the same problem built from rigid clumps of that template (a file of
+// config/clumps/), scaled so that its largest member has the spheres' radius (0.75 mm): N / members
+// clumps (rounded down to whole clumps), the same law between members of different clumps. The
+// clumps' bounding spheres are inserted at random without overlap, randomly oriented, into a
+// column scaled in radius and height from the spheres' one by the cube root of their bounding
+// volume against the spheres' (the spheres' fill fraction, in bounding spheres); settled as the
+// spheres (translational kinetic energy of the bodies per member sphere below 1e-11 J) but for at
+// most 10 x 4000 steps (--settle-max), and cached as a checkpoint (io/checkpoint). The cost is
+// reported per member sphere and step, comparable with the spheres' at the same N.
 #include <sched.h>
 #include <sys/wait.h>
 #include <time.h>
@@ -30,6 +41,8 @@
 #include <unordered_map>
 #include <vector>
 
+#include "io/checkpoint.hpp"
+#include "world/clumps.hpp"
 #include "world/world.hpp"
 #if __has_include("geometry/cylinder_wall.hpp")
 #include "geometry/cylinder_wall.hpp"
@@ -88,6 +101,9 @@ struct Args {
   int prep_threads = 1;
   double inner = 0;  // inner-list margin (m), 0 = the engine's default
   bool phases = false;  // time the phases of each step (the plain loops, not the fused pass)
+  std::string clumps;   // template file: the column is built from clumps of it
+  int fused = 1;        // WorldSettings::fused_pass (0: the plain loops, to measure the fused pass)
+  int settle_max = -1;  // settling rounds of 4000 steps at most (-1: 60 for spheres, 10 for clumps)
 };
 
 struct Geometry {
@@ -189,8 +205,122 @@ struct ParticleRecord {
   double x[3], v[3], w[3];
 };
 
+std::string template_name(const std::string& path) {
+  std::string b = path.substr(path.find_last_of('/') + 1);
+  return b.substr(0, b.rfind('.'));
+}
+
 std::string cache_path(const Args& a) {
+  if (!a.clumps.empty())
+    return a.work + "/regolith_col_N" + std::to_string(a.n) + "_clumps_" + template_name(a.clumps) + ".ckpt";
   return a.work + "/regolith_col_N" + std::to_string(a.n) + ".bin";
+}
+
+// ---- the clump column
+struct ClumpColumn {
+  ClumpTemplate tmpl;  // scaled: largest member radius kRadius
+  long bodies = 0;
+  Geometry g;
+};
+
+ClumpColumn clump_column(const Args& a) {
+  ClumpColumn c;
+  const ClumpTemplate t = ClumpTemplate::load(a.clumps);
+  c.tmpl = t.scaled(kRadius / *std::max_element(t.radii.begin(), t.radii.end()));
+  const long k = long(c.tmpl.radii.size());
+  c.bodies = a.n / k;  // N rounded down to whole clumps (the run reports the sphere count it has)
+  if (c.bodies < 1) throw std::invalid_argument("--clumps: N is smaller than the template's sphere count");
+  const double rb = c.tmpl.bounding_radius;
+  const double s = std::cbrt(double(c.bodies) * rb * rb * rb / (double(a.n) * kRadius * kRadius * kRadius));
+  const Geometry g0 = geometry(a.n);
+  c.g = {g0.rc * s, g0.hins * s};
+  return c;
+}
+
+// Bounding spheres of radius rb inserted as insert_column's spheres, and random orientations.
+void add_clumps(World& w, const ClumpColumn& c) {
+  std::mt19937_64 rng(kSeed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  const Geometry& g = c.g;
+  const double r = c.tmpl.bounding_radius, d = 2 * r, zlo = 0.0005 + r, zhi = g.hins - r, rr = g.rc - r;
+  const int nx = int(2 * g.rc / d) + 1, nz = int(g.hins / d) + 1;
+  std::vector<std::vector<int>> grid(std::size_t(nx) * nx * nz);
+  std::vector<Vec3> pts;
+  ClumpSet& cs = ClumpSet::of(w);
+  cs.set_threads(w.settings().threads);
+  const int ti = cs.add_template(c.tmpl);
+  std::uint64_t tries = 0;
+  while (long(pts.size()) < c.bodies) {
+    if (++tries > 2000ull * std::uint64_t(c.bodies)) throw std::runtime_error("insertion: could not place all clumps");
+    const Vec3 p(rr * (2 * u(rng) - 1), rr * (2 * u(rng) - 1), zlo + (zhi - zlo) * u(rng));
+    if (p.x() * p.x() + p.y() * p.y() > rr * rr) continue;
+    const int cx = std::clamp(int((p.x() + g.rc) / d), 0, nx - 1), cy = std::clamp(int((p.y() + g.rc) / d), 0, nx - 1),
+              cz = std::clamp(int(p.z() / d), 0, nz - 1);
+    bool free = true;
+    for (int z = std::max(cz - 1, 0); free && z <= std::min(cz + 1, nz - 1); ++z)
+      for (int y = std::max(cy - 1, 0); free && y <= std::min(cy + 1, nx - 1); ++y)
+        for (int x = std::max(cx - 1, 0); free && x <= std::min(cx + 1, nx - 1); ++x)
+          for (int k : grid[(std::size_t(z) * nx + y) * nx + x])
+            if ((pts[k] - p).squaredNorm() < d * d) { free = false; break; }
+    if (!free) continue;
+    grid[(std::size_t(cz) * nx + cy) * nx + cx].push_back(int(pts.size()));
+    pts.push_back(p);
+    Quat q(gauss(rng), gauss(rng), gauss(rng), gauss(rng));
+    cs.add(w, ti, 0, p, q.normalized());
+  }
+}
+
+// Translational kinetic energy of the bodies (a member carries its body's mass).
+double clump_translational_ke(const World& w) {
+  const auto& cs = dynamic_cast<const ClumpSet&>(*w.body_dynamics());
+  double e = 0;
+  for (std::size_t b = 0; b < cs.bodies(); ++b) e += 0.5 * cs.mass(b) * cs.state(b).v.squaredNorm();
+  return e;
+}
+
+// The prepared clump column: the set-up of prepare_clumps (cylinder included, so that the
+// checkpoint's walls match), then the settled state from the cache, then the cylinder goes.
+void load_clump_cache(const std::string& path, const Args& a, World& w, CacheHeader& h) {
+  const ClumpColumn c = clump_column(a);
+  Wall& cyl = add_column_wall(w, c.g.rc);
+  cyl.name = "column";
+  add_clumps(w, c);
+  CheckpointExtras ex;
+  restore_checkpoint(w, path, &ex);
+  h.settle_steps = std::stoll(ex.at("settle_steps"));
+  h.kepp = std::stod(ex.at("kepp"));
+  w.walls().pop_back();  // the cylinder, last added
+  for (auto& hs : w.wall_history())
+    hs.erase(std::remove_if(hs.begin(), hs.end(), [](const World::WallContactState& s) { return s.wall != 0; }),
+             hs.end());
+  w.initialise();  // first forces without the cylinder
+}
+
+int prepare_clumps(const Args& a) {
+  const ClumpColumn c = clump_column(a);
+  World w;
+  configure(w, a.prep_threads);
+  add_column_wall(w, c.g.rc).name = "column";
+  add_clumps(w, c);
+  w.initialise();
+  const auto t0 = std::chrono::steady_clock::now();
+  w.run(1);
+  std::int64_t steps = 1;
+  double kepp = clump_translational_ke(w) / double(a.n);
+  for (int it = 0; it < (a.settle_max < 0 ? 10 : a.settle_max); ++it) {
+    w.run(4000);
+    steps += 4000;
+    kepp = clump_translational_ke(w) / double(a.n);
+    std::printf("prep N %ld clumps %ld step %lld kepp %.3e\n", a.n, c.bodies, (long long)steps, kepp);
+    std::fflush(stdout);
+    if (kepp < kKeThreshold) break;
+  }
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::printf("prep N %ld clumps %ld settled after %lld steps (kepp %.3e J, %s) in %.1f s\n", a.n, c.bodies,
+              (long long)steps, kepp, kepp < kKeThreshold ? "below 1e-11" : "NOT below 1e-11", s);
+  save_checkpoint(w, cache_path(a), {{"settle_steps", std::to_string(steps)}, {"kepp", std::to_string(kepp)}});
+  return 0;
 }
 
 void write_cache(const std::string& path, World& w, std::int64_t settle_steps, double kepp) {
@@ -248,6 +378,7 @@ void write_cache(const std::string& path, World& w, std::int64_t settle_steps, d
 }
 
 int prepare(const Args& a) {
+  if (!a.clumps.empty()) return prepare_clumps(a);
   const Geometry g = geometry(a.n);
   World w;
   configure(w, a.prep_threads);
@@ -258,7 +389,7 @@ int prepare(const Args& a) {
   w.run(1);
   std::int64_t steps = 1;
   double kepp = translational_ke(w) / double(a.n);
-  for (int it = 0; it < 60; ++it) {  // as in.bench_prep: up to 60 x 4000 steps
+  for (int it = 0; it < (a.settle_max < 0 ? 60 : a.settle_max); ++it) {  // as in.bench_prep: up to 60 x 4000 steps
     w.run(4000);
     steps += 4000;
     kepp = translational_ke(w) / double(a.n);
@@ -363,8 +494,10 @@ int run(const Args& a) {
   const double base = vm_hwm_bytes();
   World w;
   configure(w, a.threads);
+  w.settings().fused_pass = a.fused != 0;
   CacheHeader h;
-  load_cache(path, w, h);
+  if (a.clumps.empty()) load_cache(path, w, h);
+  else load_clump_cache(path, a, w, h);
   if (a.inner > 0) w.neighbors().set_inner_margin(a.inner);
   if (a.phases) w.settings().profile_phases = true;
   const long n = long(w.particles().size());
@@ -408,6 +541,9 @@ int run(const Args& a) {
               (unsigned long long)w.prediction_misses(), w.pair_window());
   // CPU time of the window against wall x threads: well below 1 means the machine was busy
   // with other work (or the threads waited on each other).
+  if (!a.clumps.empty())
+    std::printf("clumps %zu spheres_per_clump %zu template %s\n", w.body_dynamics()->bodies(),
+                std::size_t(n) / std::max<std::size_t>(1, w.body_dynamics()->bodies()), template_name(a.clumps).c_str());
   std::printf("cpu_s_window %.3f cpu_utilisation %.2f cpus_allowed %s\n", cpu, cpu / (s * a.threads),
               allowed_cpus().c_str());
   if (a.phases) {  // where the window's time went, per particle-step
@@ -418,6 +554,9 @@ int run(const Args& a) {
                 k * (ph.drift - ph0.drift), k * (ph.sort - ph0.sort), k * (ph.list - ph0.list),
                 k * (ph.inner - ph0.inner), k * (ph.pairs - ph0.pairs), k * (ph.finish - ph0.finish));
   }
+  // CPU time per particle-step (all threads): less disturbed than the wall time when other
+  // processes share the CPUs (the wall time then includes the waits for a CPU)
+  std::printf("cpu_ns_per_particle_step %.2f\n", 1e9 * cpu / (double(n) * a.steps));
   std::printf("ns_per_particle_step %.2f\n", 1e9 * s / (double(n) * a.steps));
   std::printf("particle_steps_per_s %.4e\n", pps);
   return 0;
@@ -444,10 +583,14 @@ int main(int argc, char** argv) {
     else if (s == "--inner") a.inner = std::stod(next());
     else if (s == "--prepare") a.prepare_only = true;
     else if (s == "--phases") a.phases = true;
+    else if (s == "--clumps") a.clumps = next();
+    else if (s == "--fused") a.fused = std::stoi(next());
+    else if (s == "--settle-max") a.settle_max = std::stoi(next());
     else {
       std::fprintf(stderr,
                    "usage: regolith_bench --n N --threads T [--work DIR] [--warm 1000] [--steps 4000]\n"
-                   "                      [--prepare] [--prep-threads 1] [--inner MARGIN_M] [--phases]\n");
+                   "                      [--prepare] [--prep-threads 1] [--inner MARGIN_M] [--phases]\n"
+                   "                      [--clumps TEMPLATE.yaml] [--fused 0|1] [--settle-max ROUNDS]\n");
       return 2;
     }
   }

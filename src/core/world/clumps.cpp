@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <limits>
 #include <unordered_map>
 
 #include "world/world.hpp"
@@ -344,21 +345,42 @@ ClumpTemplate ClumpTemplate::scaled(double s) const {
 double ClumpTemplate::equivalent_diameter() const { return std::cbrt(6 * volume / kPi); }
 
 // ------------------------------------------------------------------------------- rotation
-void free_rotation(Quat& q, Vec3& pi, const Vec3& I, double dt) {
+namespace {
+// sin x and cos x. A step turns a body by small angles, for which the Taylor polynomials are
+// exact to rounding (|x| <= 1/4: the first omitted terms are below 1e-24 relative) and several
+// times cheaper than the library's calls; larger angles take those.
+inline void sin_cos(double x, double& s, double& c) {
+  if (!(std::abs(x) <= 0.25)) {
+    s = std::sin(x);
+    c = std::cos(x);
+    return;
+  }
+  const double y = x * x;
+  s = x * (1 + y * (-1.0 / 6 + y * (1.0 / 120 + y * (-1.0 / 5040 + y * (1.0 / 362880 + y * (-1.0 / 39916800 +
+      y * (1.0 / 6227020800 + y * (-1.0 / 1307674368000))))))));
+  c = 1 + y * (-0.5 + y * (1.0 / 24 + y * (-1.0 / 720 + y * (1.0 / 40320 + y * (-1.0 / 3628800 +
+      y * (1.0 / 479001600 + y * (-1.0 / 87178291200 + y * (1.0 / 20922789888000))))))));
+}
+}  // namespace
+
+void free_rotation(Quat& q, Vec3& pi, const Vec3& I, double dt) { free_rotation(q, pi, RotorCoeffs(I), dt); }
+
+void free_rotation(Quat& q, Vec3& pi, const RotorCoeffs& rc, double dt) {
   // H = |pi|^2 / (2 I1) + sum_{k=0,2} pi_k^2 (1/I_k - 1/I1) / 2. The first term is a Casimir: its
   // flow (a rotation about L at |L| / I1) commutes with the others and is applied whole; the two
   // remaining axis terms are split symmetrically. A symmetric top has one of them exactly zero,
   // so its free motion is integrated exactly; so is a spherical one.
-  const double Is = I[1];
   auto axis = [&](int k, double tau) {
     // Exact rotation about body axis k: the body turns by th, body-frame vectors (pi) by -th.
-    const double th = pi[k] * (1 / I[k] - 1 / Is) * tau;
+    const double th = pi[k] * (k == 0 ? rc.axis0 : rc.axis2) * tau;
     if (th == 0) return;
     const int a = (k + 1) % 3, b = (k + 2) % 3;
-    Quat r(std::cos(0.5 * th), 0, 0, 0);
-    r.vec()[k] = std::sin(0.5 * th);
+    double sh, ch;  // of th / 2; cos th and sin th follow from them
+    sin_cos(0.5 * th, sh, ch);
+    Quat r(ch, 0, 0, 0);
+    r.vec()[k] = sh;
     q = q * r;
-    const double c = std::cos(th), s = std::sin(th), pa = pi[a], pb = pi[b];
+    const double c = ch * ch - sh * sh, s = 2 * sh * ch, pa = pi[a], pb = pi[b];
     pi[a] = c * pa + s * pb;
     pi[b] = -s * pa + c * pb;
   };
@@ -366,7 +388,12 @@ void free_rotation(Quat& q, Vec3& pi, const Vec3& I, double dt) {
   axis(0, dt);
   axis(2, 0.5 * dt);
   const double p = pi.norm();
-  if (p > 0) q = q * Quat(Eigen::AngleAxisd(p / Is * dt, pi / p));  // leaves pi unchanged
+  if (p > 0) {  // about pi by p / Is dt (leaves pi unchanged)
+    double sh, ch;
+    sin_cos(0.5 * p * rc.inv_I[1] * dt, sh, ch);
+    const Vec3 u = (sh / p) * pi;
+    q = q * Quat(ch, u.x(), u.y(), u.z());
+  }
   q.normalize();
 }
 
@@ -384,6 +411,9 @@ int ClumpSet::add_template(const ClumpTemplate& t) {
   if (t.offsets.empty() || t.offsets.size() != t.radii.size() || !(t.volume > 0) || !(t.moments.minCoeff() > 0))
     throw std::invalid_argument("clump." + t.name + ": template without spheres or mass properties");
   templates_.push_back(t);
+  double reach = 0;
+  for (const Vec3& o : t.offsets) reach = std::max(reach, o.norm());
+  reach_.push_back(reach);
   return int(templates_.size()) - 1;
 }
 
@@ -399,7 +429,7 @@ int ClumpSet::add(World& w, int ti, int material, const Vec3& x, const Quat& q_i
   const double rho = w.materials().material(material).density;
   const Quat q = q_in.normalized();
   const Mat3 R = q.toRotationMatrix();
-  Body b{ti, rho * T.volume, rho * T.moments, offset_.size(), T.offsets.size()};
+  Body b{ti, rho * T.volume, rho * T.moments, index_.size(), T.offsets.size(), RotorCoeffs(rho * T.moments)};
   State s{x, v, q, R * b.I.asDiagonal() * R.transpose() * omega, Vec3::Zero(), Vec3::Zero()};
   const int bi = int(body_.size());
   const double rep = b.I.mean();  // representative member inertia (see the header)
@@ -411,7 +441,6 @@ int ClumpSet::add(World& w, int ti, int material, const Vec3& x, const Quat& q_i
     p.mass[i] = b.mass;
     p.inertia[i] = rep;
     p.w[i] = omega;
-    offset_.push_back(T.offsets[k]);
     index_.push_back(i);
     id_.push_back(p.id[i]);
   }
@@ -437,12 +466,12 @@ void ClumpSet::remap(const Particles& p) {
   }
 }
 
-void ClumpSet::gather_body(const Particles& p, std::size_t bi, const Vec3& g) {
+void ClumpSet::gather_body(const Particles& p, std::size_t bi, const Vec3& g, std::size_t row) {
   const Body& b = body_[bi];
   State& s = state_[bi];
   Vec3 F = b.mass * g, T = Vec3::Zero();
   for (std::size_t k = b.first; k < b.first + b.count; ++k) {
-    const std::size_t i = index_[k];
+    const std::size_t i = row == kIndexed ? index_[k] : row + (k - b.first);
     F += p.f[i];
     T += (p.x[i] - s.x).cross(p.f[i]) + p.t[i];
   }
@@ -450,57 +479,100 @@ void ClumpSet::gather_body(const Particles& p, std::size_t bi, const Vec3& g) {
   s.torque = T;
 }
 
-void ClumpSet::place(Particles& p, std::size_t bi, bool positions) const {
+void ClumpSet::place(Particles& p, std::size_t bi, bool positions, std::size_t row) const {
   const Body& b = body_[bi];
   const State& s = state_[bi];
   const Mat3 R = s.q.toRotationMatrix();
-  const Vec3 w = R * (R.transpose() * s.L).cwiseQuotient(b.I);
+  const Vec3 w = R * (R.transpose() * s.L).cwiseProduct(b.rotor.inv_I);
+  // (the template's offsets: a few templates stay in cache)
+  const Vec3* const offsets = templates_[std::size_t(b.tmpl)].offsets.data();
   for (std::size_t k = b.first; k < b.first + b.count; ++k) {
-    const std::size_t i = index_[k];
-    const Vec3 r = R * offset_[k];
+    const std::size_t i = row == kIndexed ? index_[k] : row + (k - b.first);
+    const Vec3 r = R * offsets[k - b.first];
     if (positions) p.x[i] = s.x + r;
     p.v[i] = s.v + w.cross(r);
     p.w[i] = w;
   }
 }
 
+void ClumpSet::first_half_body(Particles& p, std::size_t bi, std::size_t row, double dt) {
+  if (fresh_[bi]) {
+    // Added before initialise (or since the last step): its loads were never gathered.
+    gather_body(p, bi, gravity_, row);
+    fresh_[bi] = 0;
+  }
+  const double h = 0.5 * dt;
+  State& s = state_[bi];
+  const Body& b = body_[bi];
+  s.v += (h / b.mass) * s.force;
+  s.L += h * s.torque;
+  s.x += dt * s.v;
+  Vec3 pi = s.q.conjugate() * s.L;
+  free_rotation(s.q, pi, b.rotor, dt);  // L in space is unchanged by a free rotation
+  place(p, bi, true, row);
+}
+
+void ClumpSet::second_half_body(Particles& p, std::size_t bi, std::size_t row, double dt, const Vec3& g) {
+  const double h = 0.5 * dt;
+  gather_body(p, bi, g, row);
+  fresh_[bi] = 0;
+  State& s = state_[bi];
+  s.v += (h / body_[bi].mass) * s.force;
+  s.L += h * s.torque;
+  place(p, bi, false, row);
+}
+
 void ClumpSet::first_half(Particles& p, double dt) {
   remap(p);
-  const double h = 0.5 * dt;
   const long n = long(body_.size());
 #pragma omp parallel for num_threads(threads_) schedule(static) if (threads_ > 1)
-  for (long li = 0; li < n; ++li) {
-    const std::size_t bi = std::size_t(li);
-    if (fresh_[bi]) {
-      // Added before initialise (or since the last step): its loads were never gathered.
-      gather_body(p, bi, gravity_);
-      fresh_[bi] = 0;
-    }
-    State& s = state_[bi];
-    const Body& b = body_[bi];
-    s.v += (h / b.mass) * s.force;
-    s.L += h * s.torque;
-    s.x += dt * s.v;
-    Vec3 pi = s.q.conjugate() * s.L;
-    free_rotation(s.q, pi, b.I, dt);  // L in space is unchanged by a free rotation
-    place(p, bi, true);
-  }
+  for (long li = 0; li < n; ++li) first_half_body(p, std::size_t(li), kIndexed, dt);
 }
 
 void ClumpSet::second_half(Particles& p, double dt, const Vec3& g) {
   gravity_ = g;
-  const double h = 0.5 * dt;
   const long n = long(body_.size());
 #pragma omp parallel for num_threads(threads_) schedule(static) if (threads_ > 1)
-  for (long li = 0; li < n; ++li) {
-    const std::size_t bi = std::size_t(li);
-    gather_body(p, bi, g);
-    fresh_[bi] = 0;
-    State& s = state_[bi];
-    s.v += (h / body_[bi].mass) * s.force;
-    s.L += h * s.torque;
-    place(p, bi, false);
-  }
+  for (long li = 0; li < n; ++li) second_half_body(p, std::size_t(li), kIndexed, dt, g);
+}
+
+// The next first half moves the centre by dt v' (v' = v + dt/2 F / m, the kicked velocity) and
+// turns the body by at most |L'| dt (|1/I_2 - 1/I_1| + |1/I_0 - 1/I_1| + 1/I_1), the sum of the
+// angles of free_rotation's pieces (|pi_k| <= |pi| = |L'|); a turn by theta moves a point at r
+// from the centre by at most theta |r|.
+double ClumpSet::travel_bound(std::size_t bi, double dt) const {
+  const State& s = state_[bi];
+  const Body& b = body_[bi];
+  const double h = 0.5 * dt;
+  if (fresh_[bi]) return std::numeric_limits<double>::infinity();  // its loads are not gathered yet
+  const Vec3 v = s.v + (h / b.mass) * s.force;
+  const Vec3 L = s.L + h * s.torque;
+  const double rate = std::abs(b.rotor.axis2) + std::abs(b.rotor.axis0) + b.rotor.inv_I[1];
+  return dt * (v.norm() + L.norm() * rate * reach_[std::size_t(b.tmpl)]);
+}
+
+void ClumpSet::prefetch_body(std::size_t bi) const {
+  const char* s = reinterpret_cast<const char*>(&state_[bi]);
+  const char* b = reinterpret_cast<const char*>(&body_[bi]);
+  for (std::size_t k = 0; k < sizeof(State); k += 64) __builtin_prefetch(s + k);
+  __builtin_prefetch(s + sizeof(State) - 1);
+  for (std::size_t k = 0; k < sizeof(Body); k += 64) __builtin_prefetch(b + k);
+  __builtin_prefetch(b + sizeof(Body) - 1);
+}
+
+void ClumpSet::reordered(const std::vector<std::uint32_t>& order) {
+  std::vector<std::size_t> now(order.size());
+  for (std::size_t k = 0; k < order.size(); ++k) now[order[k]] = k;
+  for (std::size_t& i : index_)
+    if (i < now.size()) i = now[i];  // (an index already stale stays so: remap finds it by id)
+}
+
+bool ClumpSet::members_contiguous(const Particles& p) {
+  remap(p);
+  for (const Body& b : body_)
+    for (std::size_t k = 1; k < b.count; ++k)
+      if (index_[b.first + k] != index_[b.first] + k) return false;
+  return true;
 }
 
 double ClumpSet::kinetic_energy() const {
@@ -516,7 +588,7 @@ double ClumpSet::kinetic_energy() const {
 Vec3 ClumpSet::angular_velocity(std::size_t bi) const {
   const State& s = state_.at(bi);
   const Mat3 R = s.q.toRotationMatrix();
-  return R * (R.transpose() * s.L).cwiseQuotient(body_[bi].I);
+  return R * (R.transpose() * s.L).cwiseProduct(body_[bi].rotor.inv_I);  // (as place() sets the members')
 }
 
 Mat3 ClumpSet::inertia_space(std::size_t bi) const {

@@ -83,6 +83,14 @@ struct ClumpTemplate {
   }
 };
 
+// The inverse moments free_rotation uses, once per body instead of every step.
+struct RotorCoeffs {
+  Vec3 inv_I = Vec3::Zero();  // 1 / I_k
+  double axis0 = 0, axis2 = 0;  // 1/I_0 - 1/I_1, 1/I_2 - 1/I_1
+  explicit RotorCoeffs(const Vec3& I = Vec3::Ones())
+      : inv_I(1 / I[0], 1 / I[1], 1 / I[2]), axis0(1 / I[0] - 1 / I[1]), axis2(1 / I[2] - 1 / I[1]) {}
+};
+
 class ClumpSet : public BodyDynamics {
  public:
   // Exact per-body state for checkpoints (force/torque: the loads of the last step, which the
@@ -110,6 +118,12 @@ class ClumpSet : public BodyDynamics {
   void second_half(Particles& p, double dt, const Vec3& gravity) override;
   double kinetic_energy() const override;
   std::size_t bodies() const override { return state_.size(); }
+  void reordered(const std::vector<std::uint32_t>& order) override;
+  bool members_contiguous(const Particles& p) override;
+  void first_half_body(Particles& p, std::size_t b, std::size_t row, double dt) override;
+  void second_half_body(Particles& p, std::size_t b, std::size_t row, double dt, const Vec3& gravity) override;
+  double travel_bound(std::size_t b, double dt) const override;
+  void prefetch_body(std::size_t b) const override;
 
   const State& state(std::size_t b) const { return state_.at(b); }
   const std::vector<State>& states() const { return state_; }
@@ -136,15 +150,18 @@ class ClumpSet : public BodyDynamics {
     double mass;
     Vec3 I;               // principal moments, kg m^2
     std::size_t first, count;  // members: [first, first + count) of the member arrays
+    RotorCoeffs rotor;    // of I
   };
-  void gather_body(const Particles& p, std::size_t b, const Vec3& g);
+  // row: the first member's row when the members are consecutive rows, kIndexed: from index_
+  static constexpr std::size_t kIndexed = ~std::size_t(0);
+  void gather_body(const Particles& p, std::size_t b, const Vec3& g, std::size_t row = kIndexed);
   void remap(const Particles& p);
-  void place(Particles& p, std::size_t b, bool positions) const;
+  void place(Particles& p, std::size_t b, bool positions, std::size_t row = kIndexed) const;
 
   std::vector<ClumpTemplate> templates_;
+  std::vector<double> reach_;            // per template: largest member offset from the centre of mass
   std::vector<Body> body_;
   std::vector<State> state_;
-  std::vector<Vec3> offset_;             // member offsets, body frame
   std::vector<std::size_t> index_;       // member particle indices
   std::vector<std::uint64_t> id_;        // member particle ids (to follow renumbering)
   Vec3 gravity_ = Vec3::Zero();
@@ -154,5 +171,6 @@ class ClumpSet : public BodyDynamics {
 
 // Rotates (q, body angular momentum pi) freely for dt by the splitting above (exposed for tests).
 void free_rotation(Quat& q, Vec3& body_L, const Vec3& I, double dt);
+void free_rotation(Quat& q, Vec3& body_L, const RotorCoeffs& c, double dt);
 
 }  // namespace regolith

@@ -291,6 +291,11 @@ void World::prepare_partition() {
       const double target = cost[std::size_t(n)] * t / T;
       row_bounds_[t] = long(std::lower_bound(cost.begin() + row_bounds_[t - 1], cost.end(), target) - cost.begin());
       row_bounds_[t] = std::min(std::max(row_bounds_[t], row_bounds_[t - 1]), n);
+      if (bodies_) {  // to the start of a body's rows (the fused pass integrates a body on one thread)
+        const int* const body = p_.body.data();
+        long& r = row_bounds_[t];
+        while (r > 0 && r < n && body[r] >= 0 && body[r] == body[r - 1]) ++r;
+      }
     }
   }
   derive_partition_windows();
@@ -360,13 +365,28 @@ void World::derive_partition_windows() {
   // is evaluated at its lower index, so only lower threads reach a thread's rows, and only at the
   // low end of its range; the rest, the interior, only its own pairs touch
   zones_.assign(2 * std::size_t(T), 0);
+  const int* const body = p_.body.data();
+  // whether a row starts a body's rows (or is a free sphere, or the end)
+  auto boundary = [&](long r) { return r <= 0 || r >= n || body[r] < 0 || body[r] != body[r - 1]; };
   for (int t = 0; t < T; ++t) {
     const long lo = row_bounds_[t], hi = row_bounds_[t + 1];
     long zl = lo;
     for (int u = 0; u < t; ++u)
       if (tbuf_[u].hi > tbuf_[u].lo) zl = std::max(zl, std::min(tbuf_[u].hi, hi));
+    if (bodies_)  // a body's rows lie wholly in the zone or wholly in the interior
+      while (zl < hi && !boundary(zl)) ++zl;
     zones_[2 * t] = zl;
     zones_[2 * t + 1] = hi;
+  }
+  body_rows_ = false;
+  body_span_ = 0;
+  if (bodies_ && bodies_->members_contiguous(p_)) {
+    body_rows_ = true;
+    for (int t = 1; t < T; ++t) body_rows_ = body_rows_ && boundary(row_bounds_[t]);
+    for (long i = 0, run = 0; i < n; ++i) {
+      run = body[i] >= 0 && i > 0 && body[i] == body[i - 1] ? run + 1 : 1;
+      body_span_ = std::max(body_span_, run);
+    }
   }
   partition_builds_ = nlist_.builds();
 }
@@ -753,7 +773,8 @@ inline void World::drift_rows(long lo, long hi, bool preset, int& moved, int& mo
   const double dt = dt_, h = 0.5 * dt_;
   const long n = long(p_.size());
   const std::vector<Vec3>& xb = nlist_.build_positions();
-  const bool screen = !bodies_ && long(xb.size()) == n && nlist_.offsets().size() == std::size_t(n) + 1;
+  // (clump members are screened where their bodies place them: start_bodies, step())
+  const bool screen = long(xb.size()) == n && nlist_.offsets().size() == std::size_t(n) + 1;
   const double lim2 = nlist_.rebuild_distance2();
   const std::vector<Vec3>& xin = nlist_.inner_positions();
   const bool screen_inner = nlist_.inner_valid() && long(xin.size()) == n;
@@ -793,6 +814,7 @@ inline void World::drift_rows(long lo, long hi, bool preset, int& moved, int& mo
       p_.contacts[i] = 0;
     }
     const double x0 = x[0], x1 = x[1], x2 = x[2];
+    if (!free) continue;
     if (screen) {
       const double* b = xb[i].data();
       const double a0 = x0 - b[0], a1 = x1 - b[1], a2 = x2 - b[2];
@@ -834,6 +856,65 @@ inline void World::kick_rows(long lo, long hi, bool predict, int& flagged, int& 
   }
 }
 
+void World::start_bodies(long lo, long hi, int& moved, int& moved_inner) {
+  const int* const body = p_.body.data();
+  const double dt = dt_;
+  // the bodies' states first requested together, then used: their misses overlap
+  for (long i = lo; i < hi; ++i)
+    if (body[i] >= 0 && (i == 0 || body[i - 1] != body[i])) bodies_->prefetch_body(std::size_t(body[i]));
+  for (long i = lo; i < hi; ++i)
+    if (body[i] >= 0 && (i == 0 || body[i - 1] != body[i]))
+      bodies_->first_half_body(p_, std::size_t(body[i]), std::size_t(i), dt);
+  const std::vector<Vec3>& xb = nlist_.build_positions();
+  const std::vector<Vec3>& xin = nlist_.inner_positions();
+  const double lb2 = nlist_.rebuild_distance2(), li2 = nlist_.inner_rebuild_distance2();
+  for (long i = lo; i < hi; ++i) {
+    if (body[i] < 0) continue;
+    const double* x = p_.x[i].data();
+    const double* b = xb[i].data();
+    const double* q = xin[i].data();
+    const double a0 = x[0] - b[0], a1 = x[1] - b[1], a2 = x[2] - b[2];
+    const double c0 = x[0] - q[0], c1 = x[1] - q[1], c2 = x[2] - q[2];
+    if (a0 * a0 + a1 * a1 + a2 * a2 > lb2) moved = 1;
+    if (c0 * c0 + c1 * c1 + c2 * c2 > li2) moved_inner = 1;
+  }
+}
+
+void World::finish_bodies(long lo, long hi, bool second, bool predict, int& flagged, int& next_build,
+                          int& next_inner) {
+  const int* const body = p_.body.data();
+  const long n = long(p_.size());
+  const double dt = dt_, dt2 = dt_ * dt_, lim = settings_.max_step_travel, lim2 = 0.98 * lim * lim;
+  const std::vector<Vec3>& xb = nlist_.build_positions();
+  const std::vector<Vec3>& xin = nlist_.inner_positions();
+  const double lb = std::sqrt(nlist_.rebuild_distance2()), li = std::sqrt(nlist_.inner_rebuild_distance2());
+  for (long e = lo; e < hi; ++e)  // (as in start_bodies)
+    if (body[e] >= 0 && !(e + 1 < n && body[e + 1] == body[e])) bodies_->prefetch_body(std::size_t(body[e]));
+  for (long e = lo; e < hi; ++e) {
+    const int bi = body[e];
+    if (bi < 0 || (e + 1 < n && body[e + 1] == bi)) continue;  // not the last row of a body
+    long first = e;
+    while (first > 0 && body[first - 1] == bi) --first;
+    if (second) bodies_->second_half_body(p_, std::size_t(bi), std::size_t(first), dt, settings_.gravity);
+    // |x' - x_list| <= |x - x_list| + travel: the next first half leaves both lists valid when
+    // that stays within their rebuild distances (with room for the rounding of the placement)
+    const double travel = predict ? bodies_->travel_bound(std::size_t(bi), dt) * (1 + 1e-6) + 1e-12 : 0;
+    const double rb = lb - travel, ri = li - travel;
+    for (long i = first; i <= e; ++i) {
+      const double r = p_.radius[i];
+      if (!(p_.v[i].squaredNorm() * dt2 <= lim2 * r * r) || !std::isfinite(p_.x[i].sum())) flagged = 1;
+      if (!predict) continue;
+      const double* x = p_.x[i].data();
+      const double* b = xb[i].data();
+      const double* q = xin[i].data();
+      const double a0 = x[0] - b[0], a1 = x[1] - b[1], a2 = x[2] - b[2];
+      const double c0 = x[0] - q[0], c1 = x[1] - q[1], c2 = x[2] - q[2];
+      if (!(rb > 0 && a0 * a0 + a1 * a1 + a2 * a2 <= rb * rb)) next_build = 1;
+      if (!(ri > 0 && c0 * c0 + c1 * c1 + c2 * c2 <= ri * ri)) next_inner = 1;
+    }
+  }
+}
+
 // One force evaluation over the thread partition. Each thread sums the pairs of its rows, then
 // (T > 1) the other threads' contributions to its particles, then the walls, then kicks.
 //
@@ -847,6 +928,13 @@ inline void World::kick_rows(long lo, long hi, bool predict, int& flagged, int& 
 // barrier and kicked after the buffers are reduced. Per particle the operations and their order are
 // those of the unfused pass (which visits the walls of a thread's interior before its zones for
 // that reason), so the two give the same bits and either may be taken at any step.
+//
+// Clumps take the fused pass when each body's members lie in consecutive rows and no thread's
+// rows or zone split a body (body_rows_; the sort and the partition keep it so): a drift then
+// ends at a body's last row, the body's first half follows the drift of its rows (which makes
+// the members' packed copies from the last step's state, as the plain loops' drift does before
+// BodyDynamics::first_half), and its second half follows the finish of its last row, when every
+// member's load is complete. Per body the arithmetic is that of first_half / second_half.
 void World::compute_forces(bool kick, bool fused) {
   const int T = settings_.threads;
   const long n = long(p_.size());
@@ -902,9 +990,13 @@ void World::compute_forces(bool kick, bool fused) {
   const bool coulomb = cm.tangential == TangentialModel::LinearCoulomb;
   const Vec3 grav = settings_.gravity;
   // the rebuild screens of the next drift can be predicted when nothing moves particles between
-  // the kick and the next drift (no clumps) and both lists exist
-  const bool predict = kick && !bodies_ && hooks_.empty() && nlist_.build_positions().size() == std::size_t(n) &&
+  // the kick and the next drift and both lists exist; clump members, which their bodies' next
+  // first half places, from a bound on that travel (finish_bodies: in the fused pass, and in
+  // step() after the plain loops' second half), when their rows allow the fused pass at all
+  const bool predict = kick && (!bodies_ || body_rows_) && hooks_.empty() &&
+                       nlist_.build_positions().size() == std::size_t(n) &&
                        nlist_.inner_positions().size() == std::size_t(n);
+  const bool fused_bodies = fused && bodies_;  // (step() fuses clumps only with body_rows_)
   const long W = window_;
   if (fast && batches_.size() < std::size_t(T)) batches_.resize(std::size_t(T));
   std::size_t touching = 0;
@@ -928,7 +1020,7 @@ void World::compute_forces(bool kick, bool fused) {
       ThreadBuffer& tb = tbuf_[tid];
       tb.kin = plain_kin();
       std::size_t cap = 1;
-      while (cap < std::size_t(W + kBlock + 1)) cap <<= 1;
+      while (cap < std::size_t(W + kBlock + body_span_ + 1)) cap <<= 1;  // (a drift ends with a body)
       if (fused && cap < std::size_t(hi - zl)) {
         if (tb.ring.size() != cap) tb.ring.resize(cap);
         tb.kin = KinView{kin_.data(), tb.ring.data(), cap - 1, std::size_t(zl), std::size_t(hi - zl)};
@@ -964,6 +1056,7 @@ void World::compute_forces(bool kick, bool fused) {
       if (a >= b) return;
       wall_forces_range(a, b, tid, planes.data(), fast ? fast_coeffs_.data() : nullptr);
       if (kick) kick_rows(a, b, predict, flagged, next_build, next_inner);
+      if (fused_bodies) finish_bodies(a, b, true, predict, flagged, next_build, next_inner);
     };
     if (!preset)  // (step() already did this in its first loop when it could)
       for (long i = lo; i < hi; ++i) {
@@ -980,16 +1073,21 @@ void World::compute_forces(bool kick, bool fused) {
       pairs(lo, hi);
       if (profile && tid == 0) phases_.pairs += seconds_now() - t0;
     } else {
+      const int* const body = p_.body.data();
       if (T > 1) {
         drift_rows(lo, zl, true, moved, moved_inner);
+        if (fused_bodies) start_bodies(lo, zl, moved, moved_inner);
 #pragma omp barrier
       }
       long drifted = zl, kicked = zl;  // next particle to drift / to finish, in [zl, hi)
       for (long b0 = lo; b0 < hi; b0 += kBlock) {
         const long b1 = std::min(b0 + kBlock, hi);
-        const long d = std::min(b1 + W, hi);
+        long d = std::min(b1 + W, hi);
+        if (fused_bodies)  // to the end of a body's rows: its first half places all its members
+          while (d < hi && body[d] >= 0 && body[d] == body[d - 1]) ++d;
         if (d > drifted) {
           drift_rows(drifted, d, true, moved, moved_inner, &tb.kin);
+          if (fused_bodies) start_bodies(drifted, d, moved, moved_inner);
           drifted = d;
         }
         pairs(b0, b1);
@@ -1067,11 +1165,17 @@ void World::sort_particles() {
   const std::size_t ncell = std::size_t(nc.x()) * nc.y() * nc.z();
   const double inv = 1.0 / cell;
   std::vector<std::uint32_t> key(n), start(ncell + 1, 0), order(n);
+  const int* const body = p_.body.data();
   for (std::size_t i = 0; i < n; ++i) {
-    const Vec3 q = (p_.x[i] - lo) * inv;
-    int c[3];
-    for (int d = 0; d < 3; ++d) c[d] = std::min(int(q[d]), nc[d] - 1);
-    key[i] = std::uint32_t((std::size_t(c[ax[0]]) * nc[ax[1]] + c[ax[1]]) * nc[ax[2]] + c[ax[2]]);
+    if (i > 0 && body[i] >= 0 && body[i] == body[i - 1]) {
+      // a clump's members keep the cell of its first row: the stable sort keeps them together
+      key[i] = key[i - 1];
+    } else {
+      const Vec3 q = (p_.x[i] - lo) * inv;
+      int c[3];
+      for (int d = 0; d < 3; ++d) c[d] = std::min(int(q[d]), nc[d] - 1);
+      key[i] = std::uint32_t((std::size_t(c[ax[0]]) * nc[ax[1]] + c[ax[1]]) * nc[ax[2]] + c[ax[2]]);
+    }
     ++start[key[i] + 1];
   }
   for (std::size_t c = 0; c < ncell; ++c) start[c + 1] += start[c];
@@ -1099,6 +1203,7 @@ void World::sort_particles() {
   apply(k_self_);
   apply(kin_);
   nlist_.permute(order);
+  if (bodies_) bodies_->reordered(order);
   ++reorders_;
 }
 
@@ -1134,7 +1239,8 @@ void World::step() {
   const double dt = dt_;
   const long n = long(p_.size());
   const bool profile = settings_.profile_phases;
-  const bool fuse = settings_.fused_pass && !profile && predicted_ && !next_build_ && !next_inner_ && !bodies_ &&
+  const bool fuse = settings_.fused_pass && !profile && predicted_ && !next_build_ && !next_inner_ &&
+                    (!bodies_ || body_rows_) &&
                     hooks_.empty() && nlist_.inner_valid() && long(kin_.size()) == n &&
                     nlist_.offsets().size() == std::size_t(n) + 1 &&
                     nlist_.build_positions().size() == std::size_t(n);
@@ -1150,8 +1256,7 @@ void World::step() {
     return;
   }
   kin_.resize(n);
-  const bool screen = !bodies_ && long(nlist_.build_positions().size()) == n &&
-                      nlist_.offsets().size() == std::size_t(n) + 1;
+  const bool screen = long(nlist_.build_positions().size()) == n && nlist_.offsets().size() == std::size_t(n) + 1;
   int moved = 0, moved_inner = 0;
   // Without clumps nothing reads the old loads after this loop, so it resets them (to gravity)
   // here instead of compute_forces doing so in a loop of its own.
@@ -1166,19 +1271,25 @@ void World::step() {
   sweep_rows(moved, moved_inner, [&](long lo, long hi, int& m, int& mi) { drift_rows(lo, hi, preset, m, mi); });
   if (bodies_) {
     bodies_->first_half(p_, dt);
-    moved_inner = 0;
+    // the members where their bodies placed them (drift_rows screened the free spheres)
+    const std::vector<Vec3>& xb = nlist_.build_positions();
     const std::vector<Vec3>& xin = nlist_.inner_positions();
     const bool screen_inner = nlist_.inner_valid() && long(xin.size()) == n;
-    const double lim2_inner = nlist_.inner_rebuild_distance2();
-#pragma omp parallel for num_threads(settings_.threads) schedule(static) reduction(| : moved_inner)
+    const double lim2 = nlist_.rebuild_distance2(), lim2_inner = nlist_.inner_rebuild_distance2();
+    const int* const body = p_.body.data();
+#pragma omp parallel for num_threads(settings_.threads) schedule(static) reduction(| : moved, moved_inner)
     for (long i = 0; i < n; ++i) {
+      if (body[i] < 0) continue;
+      if (screen && (p_.x[i] - xb[i]).squaredNorm() > lim2) moved = 1;
       if (screen_inner && (p_.x[i] - xin[i]).squaredNorm() > lim2_inner) moved_inner = 1;
     }
   }
   for (auto& w : walls_) w->advance(dt);
   lap(phases_.drift);
   if (screen ? moved != 0 : nlist_.needs_build(p_)) {
-    if (settings_.spatial_sort && !bodies_ && p_.size() >= settings_.spatial_sort_min) sort_particles();
+    if (settings_.spatial_sort && p_.size() >= settings_.spatial_sort_min &&
+        (!bodies_ || bodies_->members_contiguous(p_)))
+      sort_particles();
     lap(phases_.sort);
     nlist_.build(p_);
     lap(phases_.list);
@@ -1194,7 +1305,18 @@ void World::step() {
     for (auto& hook : hooks_) hook->add_forces(*this, dt);
     kick_after_hooks();
   }
-  if (bodies_) bodies_->second_half(p_, dt, settings_.gravity);
+  if (bodies_) {
+    bodies_->second_half(p_, dt, settings_.gravity);
+    if (predicted_) {  // the members' part of the prediction, as the fused pass makes it
+      int nb = 0, ni = 0;
+      sweep_rows(nb, ni, [&](long lo, long hi, int& b, int& i) {
+        int flagged = 0;  // (check_stability below looks at every particle)
+        finish_bodies(lo, hi, false, true, flagged, b, i);
+      });
+      next_build_ |= nb;
+      next_inner_ |= ni;
+    }
+  }
   for (auto& w : walls_) w->accumulate_impulse(dt);
   time_ += dt;
   ++steps_;

@@ -35,12 +35,14 @@ struct WorldSettings {
   double max_step_travel = 0.5;    // stop when a particle moves more than this x its radius per step
   // Spatial sorting: at neighbour rebuilds inside step(), particles are reordered along the cell
   // grid for memory locality (all per-particle arrays, pair and wall history follow; Particles::id
-  // is kept, indices change; World::reorders() counts it). Skipped with clumps (bodies keep member
-  // indices) and for worlds of fewer than spatial_sort_min particles.
+  // is kept, indices change; World::reorders() counts it; the members of a clump stay together, in
+  // the rows of its first member's cell, and the clumps follow). Skipped for worlds of fewer than
+  // spatial_sort_min particles and for body dynamics other than clumps.
   bool spatial_sort = true;
   std::size_t spatial_sort_min = 1024;
   // The fused pass of World::step (drift, forces and kick in one cache-friendly sweep) on the
-  // steps where the last kick predicts no list rebuild. Results are the same bits either way;
+  // steps where the last kick predicts no list rebuild; clumps take it too (each body is
+  // integrated where the sweep reaches its member rows). Results are the same bits either way;
   // off only to measure or test it.
   bool fused_pass = true;
   // Time the phases of each step (World::phase_times()). The fused pass interleaves drift,
@@ -202,6 +204,14 @@ class World {
   // of the next step's drift (computed exactly as drift_rows will).
   void kick_rows(long lo, long hi, bool predict, int& flagged, int& next_build, int& next_inner);
   void kick_after_hooks();  // second half kick + instability screen, when hooks ran after the forces
+  // Bodies (clumps) in the fused pass, whose members lie in consecutive rows (body_rows_):
+  // first half of the bodies whose first member row is in [lo, hi), with the exact rebuild
+  // screens of their members (the fused drift's safety net).
+  void start_bodies(long lo, long hi, int& moved, int& moved_inner);
+  // The bodies whose last member row is in [lo, hi): with second, their second half; then the
+  // instability screen of their members and, with predict, the rebuild screens of the next
+  // first half (from BodyDynamics::travel_bound).
+  void finish_bodies(long lo, long hi, bool second, bool predict, int& flagged, int& next_build, int& next_inner);
   template <class Rows>
   void sweep_rows(int& a, int& b, Rows rows);  // rows(lo, hi, a, b) on the threads (world.cpp)
   void check_stability() const;
@@ -262,6 +272,10 @@ class World {
   std::uint64_t reorders_ = 0;
   std::vector<HertzMindlinCoeffs> fast_coeffs_;  // per material pair, for the Hertz-Mindlin fast path
   int stability_flag_ = 0;
+  // The bodies' members lie in consecutive rows and no thread's rows or zone split a body: the
+  // fused pass can integrate them body by body (derive_partition_windows).
+  bool body_rows_ = false;
+  long body_span_ = 0;  // largest member count of a body
   bool forces_preset_ = false;  // step() has set f = m g, t = 0, contacts = 0 for this evaluation
   bool initialised_ = false, need_k_lin_ = false;
   // The last step's kick predicted the next drift's rebuild screens (valid while predicted_).
