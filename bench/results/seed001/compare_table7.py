@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Our simulated angles of seed 001's Table 7 rows against the paper's: scatter plot, Pearson
-correlation, mean and largest difference, and, for every trajectory whose seven rows all ran, the
-elementary effects of its six steps, ours against the paper's (deg per unit coded change).
+correlation, mean and largest difference, and the elementary effects of every trajectory step
+whose two rows both ran, ours against the paper's (deg per unit coded change).
     compare_table7.py RUNS_CSV OUT_PNG [--markdown]"""
 import csv, math, os, sys
 
@@ -51,17 +51,17 @@ def main():
             dv = f"{ours[i] - paper[i]:+.2f}" if i in ours else ""
             print(f"| {i + 1} | {x[0]:g} | {x[1] * 1e3:g} | {x[2]:g} | {x[3]:g} | {x[4]:g} | {x[5]:g} | "
                   f"{paper[i]:.2f} | {ov} | {dv} |")
+    # Elementary effects of every trajectory step whose two rows both ran.
+    if md:
+        print("\n| trajectory | step (rows) | factor | coded step | paper EE | ours EE |\n|---|---|---|---|---|---|")
+    else:
+        print("\nelementary effects (deg per unit coded change) of the steps whose two rows both ran:")
+    yo = [ours.get(i, float("nan")) for i in range(len(X))]
     for t, path in enumerate(trajectories(X)):
-        if not all(i in ours for i in path):
-            continue
-        ep = effects(X, paper, path)
-        eo = effects(X, [ours.get(i, float("nan")) for i in range(len(X))], path)
-        print(f"\ntrajectory {t} (rows {[i + 1 for i in path]}): elementary effects, deg per unit coded change")
-        if md:
-            print("\n| step | factor | coded step | paper EE | ours EE |\n|---|---|---|---|---|")
-        for s, ((k, dx, a), (_, _, b)) in enumerate(zip(ep, eo)):
-            print(f"| {s + 1} | {NAMES[k]} | {dx:+.1f} | {a:+.2f} | {b:+.2f} |" if md else
-                  f"  {NAMES[k]:28s} step {dx:+.1f}: paper {a:+7.2f}  ours {b:+7.2f}")
+        for (a, b), (k, dx, ep), (_, _, eo) in zip(zip(path, path[1:]), effects(X, paper, path), effects(X, yo, path)):
+            if a in ours and b in ours:
+                print(f"| {t} | {a + 1} -> {b + 1} | {NAMES[k]} | {dx:+.1f} | {ep:+.2f} | {eo:+.2f} |" if md else
+                      f"  trajectory {t} rows {a + 1}->{b + 1} {NAMES[k]:28s} step {dx:+.1f}: paper {ep:+7.2f}  ours {eo:+7.2f}")
 
     import matplotlib
     matplotlib.use("Agg")
@@ -70,8 +70,14 @@ def main():
     ax.scatter(p, o, c="tab:blue", zorder=3)
     for i, a, b in zip(rows, p, o):
         ax.annotate(str(i + 1), (a, b), textcoords="offset points", xytext=(4, 3), fontsize=8)
+    fp = [paper[i] for i in sorted(failed)]
     lo = min(p + o) - 3
-    hi = max(p + o) + 3
+    hi = max(p + o + fp) + 3
+    if fp:  # failed runs (the funnel clogged): at the paper's angle, on the bottom edge
+        ax.scatter(fp, [lo + 0.8] * len(fp), marker="x", c="tab:red", zorder=3,
+                   label=f"no angle: funnel clogged ({len(fp)})")
+        for i in sorted(failed):
+            ax.annotate(str(i + 1), (paper[i], lo + 0.8), textcoords="offset points", xytext=(4, 3), fontsize=8)
     ax.plot([lo, hi], [lo, hi], "k--", lw=1, label="ours = paper")
     ax.set_xlim(lo, hi)
     ax.set_ylim(lo, hi)

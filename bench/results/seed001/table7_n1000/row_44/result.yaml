@@ -1,0 +1,52 @@
+ok: false
+error: "the funnel clogged: 930 of 995 particles stayed in it while the pile tip is 25.21 d50 below the outlet (grains arched over the outlet: widen geometry.funnel_outlet_diameter or lower the rolling/static friction)"
+angle_deg: 0
+angle_std_deg: 0
+particles: 65
+simulated_time: 0.33347272608916623
+wall_time: 109.40474213
+steps: 48764
+warnings:
+  - "930 particles stayed in the funnel (the flow stopped: the pile reached the outlet or the grains arched)"
+metrics:
+  discharge_end_time_s: 0.32947904074678347
+  funnel_outlet_height_m: 0.040000000000000001
+  kinetic_energy_per_particle_j: 5.1853764465699281e-10
+  particles_in_funnel: 930
+  particles_in_pile: 65
+  particles_lost: 3
+  pile_mass_kg: 0.00033310699605094241
+  pile_radius_m: 0.045783565909910638
+  settle_end_time_s: 0.053914752122237598
+  simulated_time_s: 0.33347272608916623
+  steps: 48764
+  terminated_on_ke: 1
+  time_step_s: 6.8385022986107611e-06
+  wall_time_s: 109.40474213
+measurement:
+  mean_deg: 0
+  std_deg: 0
+  profile_angle_deg: 0
+  d50_m: 0
+  apex_z_m: 0
+  pile_height_m: 0
+  crop_top_m: 0
+  crop_bottom_m: 0
+  fit_z_min_m: 0
+  fit_z_max_m: 0
+  crop_reduced: false
+  n_particles: 0
+  n_particles_above_plate: 0
+  n_sections: 0
+  n_sides_total: 0
+  n_sides_fitted: 0
+  n_sides_skipped: 0
+  representative_section: -1
+  representative_azimuth_rad: 0
+  side_angles_deg: []
+  warnings:
+    []
+  sides:
+    []
+  profile:
+    []
