@@ -82,7 +82,8 @@ std::string material_yaml(const AnalysisResult& r, const AnalysisOptions& o, con
   YAML::Node particles = base && base["particles"] ? YAML::Clone(base["particles"]) : YAML::Node();
   if (!c.size_distribution.empty()) particles["size_distribution"] = YAML::Load(c.size_distribution);
   if (!c.shape.empty()) particles["shape"] = c.shape;
-  if (particles) e << YAML::Key << "particles" << YAML::Value << particles;
+  // (only a map: an empty node would emit no value and shift every key after it)
+  if (particles.IsMap()) e << YAML::Key << "particles" << YAML::Value << particles;
   e << YAML::Key << "contact" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "normal" << YAML::Value
     << c.contact.normal << YAML::Key << "damping" << YAML::Value << c.contact.damping << YAML::Key << "tangential"
     << YAML::Value << c.contact.tangential << YAML::Key << "rolling" << YAML::Value << c.contact.rolling << YAML::Key
