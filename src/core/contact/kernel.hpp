@@ -348,6 +348,17 @@ REGOLITH_ALWAYS_INLINE void to_tangent_plane3(double* h, double nx, double ny, d
   h[1] = y;
   h[2] = z;
 }
+
+// Scales (x, y, z) down to length lim when it is longer (a Coulomb or rolling cap); true if it did.
+REGOLITH_ALWAYS_INLINE bool cap_length(double& x, double& y, double& z, double lim) {
+  const double m2 = x * x + y * y + z * z;
+  if (!(m2 > lim * lim)) return false;
+  const double sc = lim / std::sqrt(m2);
+  x *= sc;
+  y *= sc;
+  z *= sc;
+  return true;
+}
 }  // namespace detail
 
 struct PairForces {
@@ -383,13 +394,7 @@ REGOLITH_ALWAYS_INLINE void hertz_mindlin_law(const HertzMindlinCoeffs& c, doubl
     fx = ht[0] - kd * tx;
     fy = ht[1] - kd * ty;
     fz = ht[2] - kd * tz;
-    const double fm2 = fx * fx + fy * fy + fz * fz;
-    if (fm2 > flim * flim) {
-      const double sc = flim / std::sqrt(fm2);
-      fx *= sc;
-      fy *= sc;
-      fz *= sc;
-    }
+    detail::cap_length(fx, fy, fz, flim);
     ht[0] = fx;
     ht[1] = fy;
     ht[2] = fz;
@@ -400,12 +405,7 @@ REGOLITH_ALWAYS_INLINE void hertz_mindlin_law(const HertzMindlinCoeffs& c, doubl
     fx = -kt * xx - gt * tx;
     fy = -kt * xy - gt * ty;
     fz = -kt * xz - gt * tz;
-    const double fm2 = fx * fx + fy * fy + fz * fz;
-    if (fm2 > flim * flim) {  // sliding: the spring that gives the capped force
-      const double sc = flim / std::sqrt(fm2);
-      fx *= sc;
-      fy *= sc;
-      fz *= sc;
+    if (detail::cap_length(fx, fy, fz, flim)) {  // sliding: the spring that gives the capped force
       const double ikt = 1.0 / kt;
       xx = -(fx + gt * tx) * ikt;
       xy = -(fy + gt * ty) * ikt;
@@ -424,14 +424,7 @@ REGOLITH_ALWAYS_INLINE void hertz_mindlin_law(const HertzMindlinCoeffs& c, doubl
     mx = hr[0] - kd * (wx - wn * nx);
     my = hr[1] - kd * (wy - wn * ny);
     mz = hr[2] - kd * (wz - wn * nz);
-    const double lim = c.mur * R * fn;
-    const double mm2 = mx * mx + my * my + mz * mz;
-    if (mm2 > lim * lim) {
-      const double sc = lim / std::sqrt(mm2);
-      mx *= sc;
-      my *= sc;
-      mz *= sc;
-    }
+    detail::cap_length(mx, my, mz, c.mur * R * fn);
     hr[0] = mx;
     hr[1] = my;
     hr[2] = mz;
