@@ -553,6 +553,18 @@ inline void to_tangent_plane_v(simd::vd& x, simd::vd& y, simd::vd& z, const simd
   y = select(moved, py * sc, y);
   z = select(moved, pz * sc, z);
 }
+
+// cap_length on lanes: scales (x, y, z) down to length lim where it is longer; returns those lanes.
+inline auto cap_length_v(simd::vd& x, simd::vd& y, simd::vd& z, const simd::vd& lim) {
+  using namespace simd;
+  const vd m2 = x * x + y * y + z * z;
+  const auto capped = m2 > lim * lim;
+  const vd sc = lim / sqrt(select(capped, m2, splat(1.0)));
+  x = select(capped, x * sc, x);
+  y = select(capped, y * sc, y);
+  z = select(capped, z * sc, z);
+  return capped;
+}
 }  // namespace detail
 
 template <bool Rolling, bool Coulomb = false>
@@ -597,12 +609,7 @@ inline void hertz_mindlin_batch(const HertzMindlinCoeffs& c, HertzMindlinBatch& 
       fx = hx - kd * tx;
       fy = hy - kd * ty;
       fz = hz - kd * tz;
-      const vd fm2 = fx * fx + fy * fy + fz * fz;
-      const auto slide = fm2 > flim * flim;
-      const vd sc = flim / sqrt(select(slide, fm2, one));
-      fx = select(slide, fx * sc, fx);
-      fy = select(slide, fy * sc, fy);
-      fz = select(slide, fz * sc, fz);
+      detail::cap_length_v(fx, fy, fz, flim);
       store(b.htx + l, fx);
       store(b.hty + l, fy);
       store(b.htz + l, fz);
@@ -612,12 +619,7 @@ inline void hertz_mindlin_batch(const HertzMindlinCoeffs& c, HertzMindlinBatch& 
       fx = -kt * xx - gt * tx;
       fy = -kt * xy - gt * ty;
       fz = -kt * xz - gt * tz;
-      const vd fm2 = fx * fx + fy * fy + fz * fz;
-      const auto slide = fm2 > flim * flim;
-      const vd sc = flim / sqrt(select(slide, fm2, one));
-      fx = select(slide, fx * sc, fx);
-      fy = select(slide, fy * sc, fy);
-      fz = select(slide, fz * sc, fz);
+      const auto slide = detail::cap_length_v(fx, fy, fz, flim);
       const vd ikt = one / select(touch, kt, one);
       xx = select(slide, -(fx + gt * tx) * ikt, xx);
       xy = select(slide, -(fy + gt * ty) * ikt, xy);
@@ -637,13 +639,7 @@ inline void hertz_mindlin_batch(const HertzMindlinCoeffs& c, HertzMindlinBatch& 
       mx = gx - kd * (wx - wn * nx);
       my = gy - kd * (wy - wn * ny);
       mz = gz - kd * (wz - wn * nz);
-      const vd lim = mur * R * fn;
-      const vd mm2 = mx * mx + my * my + mz * mz;
-      const auto cap = mm2 > lim * lim;
-      const vd rc = lim / sqrt(select(cap, mm2, one));
-      mx = select(cap, mx * rc, mx);
-      my = select(cap, my * rc, my);
-      mz = select(cap, mz * rc, mz);
+      detail::cap_length_v(mx, my, mz, mur * R * fn);
       store(b.hrx + l, mx);
       store(b.hry + l, my);
       store(b.hrz + l, mz);
