@@ -6,10 +6,9 @@
 # Depth 24 mm, the least the rules allow (4 largest grain diameters); at 1/6 g the rover's
 # 8.4 N over four wheels sinks them far less than that. Grains 5-6 mm (d50 5.5 mm, a wheel of
 # 100 mm diameter spans 18 of them), 3.7 times the calibration's 1.5 mm: outside its scale
-# tolerance of 2, hence force: true. Time step 22.8 us. Measured (2026-12-21, stopped before
-# levelling; bench/results/rover/README.md): 51,661 grains rained, settled to 1e-9 J in 0.205 s,
-# a second pass to 60,249 grains; about 37,000 expected after levelling; 7-9 min of CPU expected
-# for the whole preparation. Prepared by scripts/rover_drive.sh (regolith_bed --config ...).
+# tolerance of 2, hence force: true. Time step 22.8 us. Measured (2026-12-24,
+# bench/results/rover/README.md): 60,249 grains rained, 36,632 after levelling, porosity 0.467;
+# 100 s wall, 173 s CPU on 2 threads. Prepared by scripts/rover_drive.sh (regolith_bed --config ...).
 # Every key is described in config/beds/default.yaml (units and defaults).
 material: ../materials/fjs1_calibrated.yaml  # path of the calibrated material file, relative to this file; required
 force: true                  # -, prepare although d50 = 5.5 mm is 3.7 x the calibration's 1.5 mm (tolerance 2): grains coarse enough to afford a rover-sized bin; default false
