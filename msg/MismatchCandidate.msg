@@ -9,7 +9,8 @@ float64 screening_gain            # chi-square a best amplitude would remove (li
 float64 screening_cosine          # of its signature and the residual, baseline directions removed
 float64 screening_amplitude       # best amplitude (1 = the screening value)
 bool fitted                       # the fields below are set
-float64 strength                  # fitted strength
+float64 strength                  # fitted strength (a pair "a+b": a's)
+float64[] strengths               # a pair: both members' fitted strengths (empty for one candidate)
 float64 strength_lower            # its uncertainty interval
 float64 strength_upper
 float64[] free_values             # the baseline's free parameters refitted with it

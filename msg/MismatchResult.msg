@@ -7,9 +7,10 @@ string message                    # what failed when not ok
 string verdict                    # nothing_missing | <candidate name> | unexplained
 string sentence                   # where the baseline deviates, how, with numbers
 string conclusion                 # the answer in a sentence
-string winner                     # the missing mechanism; "" when nothing is missing or none explains it
-string winner_parameter           # its parameter, with its unit, e.g. "rolling_friction (-)"
-float64 winner_value              # its fitted strength (0 without a winner)
+string winner                     # the missing mechanism, or a pair "a+b"; "" when nothing is missing or none explains it
+string winner_parameter           # its parameter, with its unit, e.g. "rolling_friction (-)" (a pair: both, comma-separated)
+float64 winner_value              # its fitted strength (a pair: its first member's; 0 without a winner)
+float64[] winner_values           # the strengths of the mechanisms switched on (one, or a pair's two)
 string winner_description         # the strength as a person reads it
 string recording_set              # the manifest read
 string baseline_material          # the material file

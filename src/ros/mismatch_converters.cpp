@@ -243,10 +243,14 @@ regolith::MismatchResult to_msg(const discrepancy::AnalysisResult& r, const std:
   m.sentence = r.sentence;
   m.conclusion = r.conclusion;
   m.winner = r.winner;
-  if (const discrepancy::Candidate* c = r.winner.empty() ? nullptr : discrepancy::find_candidate(r.winner)) {
-    m.winner_parameter = c->parameter;
+  if (!r.winner.empty() && r.winner_members.size() == r.winner_strengths.size()) {
+    for (std::size_t i = 0; i < r.winner_members.size(); ++i)
+      if (const discrepancy::Candidate* c = discrepancy::find_candidate(r.winner_members[i])) {
+        m.winner_parameter += (i ? ", " : "") + c->parameter;
+        m.winner_description += (i ? " and " : "") + c->describe(r.winner_strengths[i]);
+      }
     m.winner_value = r.strength;
-    m.winner_description = c->describe(r.strength);
+    m.winner_values = r.winner_strengths;
     m.winner_free_values = r.winner_free_values;
     m.improved_chi2 = r.after_chi2;
     m.improved_heldout_rms = r.after_heldout_rms;
@@ -270,6 +274,10 @@ regolith::MismatchResult to_msg(const discrepancy::AnalysisResult& r, const std:
     mc.status = c.status;
     mc.why = c.why;
     if (const discrepancy::Candidate* lib = discrepancy::find_candidate(c.name)) mc.parameter = lib->parameter;
+    for (std::size_t i = 0; i < c.members.size(); ++i)
+      if (const discrepancy::Candidate* lib = discrepancy::find_candidate(c.members[i]))
+        mc.parameter += (i ? ", " : "") + lib->parameter;
+    mc.strengths = c.strengths;
     mc.off_value = c.off_value;
     mc.screening_value = c.screening_value;
     mc.screening_gain = c.screening_gain;

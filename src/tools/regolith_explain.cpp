@@ -2,7 +2,7 @@
 //
 //   regolith_explain SET --baseline MATERIAL --out DIR [--candidates a,b,...] [--config TRIAXIAL.yaml]
 //                    [--set name=value ...] [--free name=lo:hi ...] [--sample-scale s] [--particle-scale s]
-//                    [--design-seeds n] [--noise-seeds n] [--fits n] [--seed s] [--alpha a] [--processes n]
+//                    [--design-seeds n] [--noise-seeds n] [--fits n] [--no-pairs] [--seed s] [--alpha a] [--processes n]
 //                    [--no-plot] [campaign flags]
 //   regolith_explain --generate DIR --mechanism none|NAME [--strength p] [--confining P1,P2,...]
 //                    [--noise r] [--noise-seed s] [--key FILE] [--config ...] [--set ...] [--processes n]
@@ -58,7 +58,7 @@ namespace {
 void usage(std::ostream& o) {
   o << "usage: regolith_explain SET --baseline MATERIAL --out DIR [--candidates a,b,...] [--config TRIAXIAL.yaml]\n"
        "                        [--set name=value ...] [--free name=lo:hi ...] [--sample-scale s] [--particle-scale s]\n"
-       "                        [--design-seeds n] [--noise-seeds n] [--fits n] [--seed s] [--alpha a] [--processes n]\n"
+       "                        [--design-seeds n] [--noise-seeds n] [--fits n] [--no-pairs] [--seed s] [--alpha a] [--processes n]\n"
        "                        [--no-plot] [--in-process] [campaign flags]\n"
        "       regolith_explain --generate DIR --mechanism none|NAME [--strength p] [--confining P1,P2,...] [--noise r]\n"
        "                        [--noise-seed s] [--key FILE] [--config ...] [--set ...] [--processes n]\n"
@@ -139,6 +139,7 @@ int main(int argc, char** argv) {
       else if (a == "--design-seeds") o.design_seeds = int(number(value(), a));
       else if (a == "--noise-seeds") o.noise_seeds = int(number(value(), a));
       else if (a == "--fits") o.max_fits = int(number(value(), a));
+      else if (a == "--no-pairs") o.fit_pairs = false;
       else if (a == "--seed") o.seed = std::uint64_t(number(value(), a));
       else if (a == "--alpha") o.alpha = number(value(), a);
       else if (a == "--processes") o.max_processes = g.max_processes = ga.max_processes = int(number(value(), a));

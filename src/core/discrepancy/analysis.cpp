@@ -39,8 +39,7 @@ struct Item {          // one compared number: recording j, observable o
 struct Run {
   std::size_t j = 0;
   Eigen::VectorXd x;   // free parameters
-  const Candidate* cand = nullptr;
-  double p = 0;
+  std::vector<Mechanism> on;  // none: the baseline
   std::uint64_t seed = 0;
   bool ok = false;
   std::string error;
@@ -141,7 +140,7 @@ class TriaxialAdapter : public ProtocolAdapter {
       TriaxialConfig c = targets_[r.j].config;
       try {
         for (const auto& [name, v] : r.free) c.set_parameter(name, v);
-        if (r.cand) r.cand->apply_triaxial(c, r.p);
+        for (const Mechanism& m : r.on) m.cand->apply_triaxial(c, m.p);
         c.seed = r.seed;
         c.threads = 1;
         c.output_dir.clear();
@@ -168,11 +167,11 @@ class TriaxialAdapter : public ProtocolAdapter {
     }
     return out;
   }
-  void record_winner(AnalysisResult& r, const std::vector<std::pair<std::string, double>>& free, const Candidate& c,
-                     double p) const override {
+  void record_winner(AnalysisResult& r, const std::vector<std::pair<std::string, double>>& free,
+                     const std::vector<Mechanism>& winner) const override {
     TriaxialConfig wc = targets_.front().config;
     for (const auto& [name, v] : free) wc.set_parameter(name, v);
-    c.apply_triaxial(wc, p);
+    for (const Mechanism& m : winner) m.cand->apply_triaxial(wc, m.p);
     r.winner_config = wc;
   }
 
@@ -193,9 +192,10 @@ class Pipeline {
   }
   void load();
   std::vector<std::size_t> execute(std::vector<Run> batch, const std::string& phase);
-  // models per item over space from the runs in `use`; x of a run = free (+ p when with_p)
-  std::vector<ResponseModel> fit_models(const std::vector<std::size_t>& use, const ParameterSpace& space, bool with_p,
-                                        std::vector<bool>& have) const;
+  // models per item over space from the runs in `use`; x of a run = the free parameters, then the
+  // strength of each mechanism of `dims` (its p where the run switches it on, else its off value)
+  std::vector<ResponseModel> fit_models(const std::vector<std::size_t>& use, const ParameterSpace& space,
+                                        const std::vector<Mechanism>& dims, std::vector<bool>& have) const;
   struct Fit {
     Eigen::VectorXd point;
     double chi2 = 0;
@@ -276,8 +276,7 @@ std::vector<std::size_t> Pipeline::execute(std::vector<Run> batch, const std::st
     SimulationRequest q;
     q.j = r.j;
     for (std::size_t i = 0; i < free_.size(); ++i) q.free.emplace_back(free_[i].name, r.x[Eigen::Index(i)]);
-    q.cand = r.cand;
-    q.p = r.p;
+    q.on = r.on;
     q.seed = r.seed;
     reqs.push_back(q);
     idx.push_back(runs_.size());
@@ -305,7 +304,7 @@ std::vector<std::size_t> Pipeline::execute(std::vector<Run> batch, const std::st
 }
 
 std::vector<ResponseModel> Pipeline::fit_models(const std::vector<std::size_t>& use, const ParameterSpace& space,
-                                                bool with_p, std::vector<bool>& have) const {
+                                                const std::vector<Mechanism>& dims, std::vector<bool>& have) const {
   const std::size_t k = space.size();
   std::vector<ResponseModel> models(items_.size());
   have.assign(items_.size(), false);
@@ -321,7 +320,12 @@ std::vector<ResponseModel> Pipeline::fit_models(const std::vector<std::size_t>& 
       if (!std::isfinite(y)) continue;
       Eigen::VectorXd x = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(k));
       for (std::size_t i = 0; i < free_.size(); ++i) x[Eigen::Index(i)] = run.x[Eigen::Index(i)];
-      if (with_p) x[Eigen::Index(k - 1)] = run.p;
+      for (std::size_t d = 0; d < dims.size(); ++d) {
+        double p = dims[d].p;  // off
+        for (const Mechanism& m : run.on)
+          if (m.cand == dims[d].cand) p = m.p;
+        x[Eigen::Index(free_.size() + d)] = p;
+      }
       xs.push_back(x);
       ys.push_back(y);
     }

@@ -58,6 +58,10 @@ struct AnalysisOptions {
   int design_seeds = 1;                           // packing seeds of every design point (common random numbers)
   int noise_seeds = 2;                            // further seeds at the baseline answer (simulation scatter)
   int max_fits = 2;                               // candidates fitted after screening
+  // Fit the pair of the two best fitted candidates when each gains min_aic_gain on its own and the
+  // better one still leaves the recordings beyond noise (p < alpha); the pair wins only if it
+  // gains min_aic_gain over that one and predicts held-out conditions better.
+  bool fit_pairs = true;
   double alpha = 0.01;                            // baseline p-value below which it is beyond noise
   double min_aic_gain = 6;                        // AIC a candidate must gain over the baseline
   std::uint64_t seed = 101;                       // first packing seed (then seed + 1, ...)
@@ -90,7 +94,8 @@ struct Trend {                          // how one observable's residual follows
 };
 
 struct CandidateOutcome {
-  std::string name;
+  std::string name;                     // a library name, or "a+b" for a pair
+  std::vector<std::string> members;     // a pair's two candidates (empty for one)
   std::string status;                   // unavailable | screened | fitted | winner
   std::string why;                      // why it is not the winner (or why unavailable)
   double screening_value = 0, off_value = 0;
@@ -101,7 +106,8 @@ struct CandidateOutcome {
   // fitted
   bool fitted = false;
   std::vector<double> free_values;      // the baseline parameters refitted with it
-  double strength = 0, strength_lo = 0, strength_hi = 0;
+  double strength = 0, strength_lo = 0, strength_hi = 0;  // a pair: its first member's
+  std::vector<double> strengths;        // a pair: both members' strengths (members' order)
   double chi2 = 0, aic = 0, heldout_chi2 = 0, heldout_rms = 0;
   std::vector<double> heldout_z;        // per residual item
   std::size_t runs = 0;
@@ -115,7 +121,7 @@ struct AnalysisResult {
   std::string protocol = "triaxial";    // triaxial | angle_of_repose
   std::string condition_name = "confining_stress_pa";  // what ResidualRow::condition is
   std::vector<ObservableInfo> observables;  // compared, in sim_scatter's order
-  std::string verdict;                  // nothing_missing | <candidate name> | unexplained
+  std::string verdict;                  // nothing_missing | <candidate name> | <a>+<b> | unexplained
   std::string sentence;                 // locate: what deviates, how, with numbers
   std::string conclusion;               // the answer in a sentence
   std::string manifest, material;
@@ -130,8 +136,10 @@ struct AnalysisResult {
   int dof = 0;
   std::vector<Trend> trends;
   std::vector<CandidateOutcome> candidates;  // ranked: winner first, then fitted, screened, unavailable
-  std::string winner;                   // "" unless verdict is a candidate
-  double strength = 0;
+  std::string winner;                   // "" unless verdict is a candidate (or a pair "a+b")
+  double strength = 0;                  // the winner's (a pair: its first member's)
+  std::vector<std::string> winner_members;  // the candidates switched on (one, or a pair's two)
+  std::vector<double> winner_strengths;     // their strengths
   std::vector<double> winner_free_values;
   TriaxialConfig winner_config;         // base with the winner at the first recording's conditions (triaxial)
   AorConfig winner_aor_config;          // the same for an angle-of-repose analysis

@@ -112,7 +112,7 @@ class AorAdapter : public ProtocolAdapter {
       AorConfig c = targets_[r.j].config;
       try {
         for (const auto& [name, v] : r.free) c.set_parameter(name, v);
-        if (r.cand) r.cand->apply_aor(c, r.p);
+        for (const Mechanism& m : r.on) m.cand->apply_aor(c, m.p);
         c.seed = r.seed;
         c.threads = 1;
         c.output_dir.clear();
@@ -143,11 +143,11 @@ class AorAdapter : public ProtocolAdapter {
     }
     return out;
   }
-  void record_winner(AnalysisResult& r, const std::vector<std::pair<std::string, double>>& free, const Candidate& c,
-                     double p) const override {
+  void record_winner(AnalysisResult& r, const std::vector<std::pair<std::string, double>>& free,
+                     const std::vector<Mechanism>& winner) const override {
     AorConfig wc = targets_.front().config;
     for (const auto& [name, v] : free) wc.set_parameter(name, v);
-    c.apply_aor(wc, p);
+    for (const Mechanism& m : winner) m.cand->apply_aor(wc, m.p);
     r.winner_aor_config = wc;
   }
 

@@ -20,7 +20,7 @@ std::string fixed(double x, int d) {
 }
 std::string pretty(const std::string& observable) {
   std::string s = observable;
-  for (const char* suf : {"_pa", "_1_s", "_deg"})
+  for (const char* suf : {"_pa", "_1_s", "_deg", "_m_s2", "_m"})
     if (s.size() > std::string(suf).size() && s.compare(s.size() - std::string(suf).size(), std::string::npos, suf) == 0)
       s.resize(s.size() - std::string(suf).size());
   std::replace(s.begin(), s.end(), '_', ' ');
@@ -159,7 +159,7 @@ AnalysisResult Pipeline::run(AnalysisResult res) {
         }
     base_runs_ = execute(batch, "baseline design");
   }
-  base_models_ = fit_models(base_runs_, fspace, false, base_have_);
+  base_models_ = fit_models(base_runs_, fspace, {}, base_have_);
   Fit f0 = solve(base_models_, base_have_, 0, false);
   theta0_ = f0.point;
   say("baseline: " + [&] {
@@ -285,6 +285,22 @@ void Pipeline::screen_and_select() {
     s.value = c->discrete ? 1.0 : s.off + c->screening_fraction * (s.range.hi - s.off);
     screens.push_back(s);
   }
+  // The amplitude a (1 = the screening value) of a signature sp that best explains a residual rv
+  // (both with the directions already accounted for projected out), inside the candidate's range,
+  // and the chi-square it removes (linear): gain = 2 a rv.sp - a^2 sp.sp.
+  auto best_amplitude = [](const Screen& s, const Eigen::VectorXd& sp, const Eigen::VectorXd& rv, double& gain) {
+    const double ss = sp.squaredNorm(), rs = rv.dot(sp);
+    double a = 1;
+    if (!s.c->discrete) {
+      a = ss > 0 ? rs / ss : 0;
+      if (s.c->one_sided) a = std::max(0.0, a);
+      const double amax = (s.range.hi - s.off) / (s.value - s.off);
+      const double amin = s.c->one_sided ? 0.0 : (s.range.lo - s.off) / (s.value - s.off);
+      a = std::clamp(a, std::min(amin, amax), std::max(amin, amax));
+    }
+    gain = 2 * a * rs - a * a * ss;
+    return a;
+  };
   std::vector<std::size_t> screen_first;
   for (const Screen& s : screens) {
     screen_first.push_back(batch.size());
@@ -294,8 +310,7 @@ void Pipeline::screen_and_select() {
         run.j = j;
         run.x = theta0_;  // the provisional answer: the same point as the re-runs (common seeds)
         run.x = runs_[resim_runs_.front()].x;
-        run.cand = s.c;
-        run.p = s.value;
+        run.on = {{s.c, s.value}};
         run.seed = seed;
         batch.push_back(run);
       }
@@ -335,16 +350,7 @@ void Pipeline::screen_and_select() {
     const Eigen::VectorXd sp = project(sig);
     const double ss = sp.squaredNorm(), rs = rp.dot(sp);
     out.screening_cosine = ss > 0 && rp.norm() > 0 ? rs / std::sqrt(ss) / rp.norm() : 0;
-    double a = 1;
-    if (!s.c->discrete) {
-      a = ss > 0 ? rs / ss : 0;
-      if (s.c->one_sided) a = std::max(0.0, a);
-      const double amax = (s.range.hi - s.off) / (s.value - s.off);
-      const double amin = s.c->one_sided ? 0.0 : (s.range.lo - s.off) / (s.value - s.off);
-      a = std::clamp(a, std::min(amin, amax), std::max(amin, amax));
-    }
-    out.screening_amplitude = a;
-    out.screening_gain = 2 * a * rs - a * a * ss;
+    out.screening_amplitude = best_amplitude(s, sp, rp, out.screening_gain);
     screened.push_back(out);
   }
   std::sort(screened.begin(), screened.end(),
@@ -368,29 +374,36 @@ void Pipeline::screen_and_select() {
     }
     to_fit.push_back(i);
   }
+  // the interval each fitted candidate's strength was fitted over and the runs its fit used (a
+  // pair's design and response surfaces start from them)
+  struct Interval { const Candidate* c = nullptr; double off = 0, p_far = 0, p_lo = 0, p_hi = 0; std::vector<std::size_t> use; };
+  std::map<std::string, Interval> intervals;
+  std::map<std::string, std::vector<double>> fit_z;  // each fitted candidate's residuals at its fit (noise units)
+  // The fitted interval of p from an amplitude (x 2 for curvature), inside the range: [off, far].
+  auto far_end = [](const Screen& s, double amplitude, double& p_lo, double& p_hi) {
+    const double side = amplitude >= 0 ? s.range.hi - s.off : s.range.lo - s.off;
+    double delta = 2 * amplitude * (s.value - s.off);
+    const double mag = std::clamp(std::fabs(delta), 0.15 * std::fabs(side), std::fabs(side));
+    delta = side >= 0 ? mag : -mag;
+    const double p_far = s.off + delta;
+    p_lo = std::min(s.off, p_far);
+    p_hi = std::max(s.off, p_far);
+    return p_far;
+  };
+  const calibration::Design free_pts = k == 1 ? calibration::full_factorial(ParameterSpace(free_), 3)
+                                              : calibration::latin_hypercube(ParameterSpace(free_), int(2 * k + 2), 11);
   for (std::size_t i : to_fit) {
     CandidateOutcome& out = screened[i];
     const Candidate* c = find_candidate(out.name);
     const Screen* s = nullptr;
     for (const Screen& sc : screens)
       if (sc.c == c) s = &sc;
-    // the fitted interval of p from the screening amplitude (x 2 for curvature), inside the range
     double p_far = 1, p_lo = 0, p_hi = 1;
-    if (!c->discrete) {
-      const double side = out.screening_amplitude >= 0 ? s->range.hi - s->off : s->range.lo - s->off;
-      double delta = 2 * out.screening_amplitude * (s->value - s->off);
-      const double mag = std::clamp(std::fabs(delta), 0.15 * std::fabs(side), std::fabs(side));
-      delta = side >= 0 ? mag : -mag;
-      p_far = s->off + delta;
-      p_lo = std::min(s->off, p_far);
-      p_hi = std::max(s->off, p_far);
-    }
+    if (!c->discrete) p_far = far_end(*s, out.screening_amplitude, p_lo, p_hi);
     std::vector<Run> fb;
-    const calibration::Design pts = k == 1 ? calibration::full_factorial(ParameterSpace(free_), 3)
-                                           : calibration::latin_hypercube(ParameterSpace(free_), int(2 * k + 2), 11);
     const std::vector<double> levels = c->discrete ? std::vector<double>{1.0}
                                                    : std::vector<double>{s->off + 0.5 * (p_far - s->off), p_far};
-    const calibration::Design& where = c->discrete ? calibration::full_factorial(ParameterSpace(free_), o_.baseline_levels) : pts;
+    const calibration::Design& where = c->discrete ? calibration::full_factorial(ParameterSpace(free_), o_.baseline_levels) : free_pts;
     for (Eigen::Index r0 = 0; r0 < where.runs(); ++r0)
       for (double p : levels)
         for (std::size_t j = 0; j < recs().size(); ++j)
@@ -398,8 +411,7 @@ void Pipeline::screen_and_select() {
             Run run;
             run.j = j;
             run.x = where.points.row(r0).transpose();
-            run.cand = c;
-            run.p = p;
+            run.on = {{c, p}};
             run.seed = seed;
             fb.push_back(run);
           }
@@ -407,21 +419,21 @@ void Pipeline::screen_and_select() {
     out.runs = fidx.size() + s->runs.size();
     std::vector<std::size_t> use = fidx;
     std::vector<ParameterRange> ranges = free_;
+    std::vector<Mechanism> dims;
     if (!c->discrete) {
       for (std::size_t rr : base_runs_) use.push_back(rr);
       for (std::size_t rr : resim_runs_)
         if (std::find(design_seeds_.begin(), design_seeds_.end(), runs_[rr].seed) != design_seeds_.end()) use.push_back(rr);
       if (s->value >= p_lo && s->value <= p_hi)
         for (std::size_t rr : s->runs) use.push_back(rr);
-      for (std::size_t rr : use)
-        if (!runs_[rr].cand) runs_[rr].p = s->off;
       ranges.push_back({c->name, p_lo, p_hi});
+      dims.push_back({c, s->off});
     } else {
       for (std::size_t rr : s->runs) use.push_back(rr);
     }
     const ParameterSpace space(ranges);
     std::vector<bool> have;
-    const std::vector<ResponseModel> models = fit_models(use, space, !c->discrete, have);
+    const std::vector<ResponseModel> models = fit_models(use, space, dims, have);
     Fit f;
     try {
       f = solve(models, have, 0, false);
@@ -440,28 +452,156 @@ void Pipeline::screen_and_select() {
     out.heldout_z = heldout(models, have);
     out.heldout_rms = rms(out.heldout_z);
     out.heldout_chi2 = sum_sq(out.heldout_z);
+    if (!c->discrete) intervals[c->name] = Interval{c, s->off, p_far, p_lo, p_hi, use};
+    fit_z[c->name] = f.z;
     say("fit " + c->name + ": " + c->describe(out.strength) + ", chi-square " + fixed(out.chi2, 1) + ", AIC " +
         fixed(out.aic, 1) + " (baseline " + fixed(res_.baseline_aic, 1) + "), held-out rms z " + fixed(out.heldout_rms, 2) +
         " (baseline " + fixed(res_.baseline_heldout_rms, 2) + ")");
   }
-  // ---- the verdict
+  // ---- a pair, where the evidence calls for it: the best single candidate gains on its own but
+  // still leaves the recordings beyond noise, and another candidate's signature explains what it
+  // leaves (its residuals, with the free parameters' and its own directions projected out)
+  int residual_items = 0;
+  for (double z : r0_) residual_items += std::isfinite(z) ? 1 : 0;
+  int first = -1;  // the best single candidate by AIC among the continuous ones that gain
+  for (std::size_t i = 0; i < screened.size(); ++i)
+    if (screened[i].fitted && intervals.count(screened[i].name) && res_.baseline_aic - screened[i].aic >= o_.min_aic_gain &&
+        (first < 0 || screened[i].aic < screened[std::size_t(first)].aic))
+      first = int(i);
+  if (o_.fit_pairs && beyond_noise && first >= 0) {
+    const CandidateOutcome b1 = screened[std::size_t(first)];
+    const double p_one = chi_square_p_value(b1.chi2, std::max(1, residual_items - int(k) - 1));
+    const Interval I1 = intervals.at(b1.name);
+    // the partner: the signature that best explains b1's residuals
+    Eigen::MatrixXd Jb(Jk.rows(), Jk.cols() + 1);
+    Eigen::VectorXd s1 = Eigen::VectorXd::Map(b1.signature.data(), Eigen::Index(b1.signature.size()));
+    Jb << Jk, s1;
+    Eigen::VectorXd r1 = Eigen::VectorXd::Zero(Eigen::Index(m));
+    const std::vector<double>& z1 = fit_z.at(b1.name);
+    for (std::size_t it = 0; it < m && it < z1.size(); ++it)
+      if (std::isfinite(z1[it])) r1[Eigen::Index(it)] = z1[it];
+    auto project1 = [&](const Eigen::VectorXd& v) -> Eigen::VectorXd { return v - Jb * Jb.colPivHouseholderQr().solve(v); };
+    const Eigen::VectorXd r1p = project1(r1);
+    const Screen* partner = nullptr;
+    double partner_gain = 0, partner_a = 0;
+    for (const Screen& sc : screens) {
+      if (sc.c == I1.c || sc.c->discrete) continue;
+      const CandidateOutcome* so = nullptr;
+      for (const CandidateOutcome& c : screened)
+        if (c.name == sc.c->name && c.members.empty()) so = &c;
+      if (!so || so->signature.size() != m) continue;
+      double g = 0;
+      const double a = best_amplitude(sc, project1(Eigen::VectorXd::Map(so->signature.data(), Eigen::Index(m))), r1p, g);
+      if (!partner || g > partner_gain) {
+        partner = &sc;
+        partner_gain = g;
+        partner_a = a;
+      }
+    }
+    if (p_one >= o_.alpha) {
+      res_.notes.push_back("pairs: not fitted: " + b1.name + " alone brings the recordings within noise (chi-square " +
+                           fixed(b1.chi2, 1) + ", p = " + number_text(p_one, 2) + ")");
+    } else if (!partner || partner_gain < o_.min_aic_gain) {
+      res_.notes.push_back("pairs: not fitted: " + b1.name + " leaves the recordings beyond noise (p = " + number_text(p_one, 2) +
+                           "), but no other candidate's signature explains what it leaves" +
+                           (partner ? " (the best, " + partner->c->name + ", removes " + fixed(partner_gain, 1) + ")" : std::string()));
+    } else {
+      Interval I2;
+      if (intervals.count(partner->c->name)) {
+        I2 = intervals.at(partner->c->name);
+      } else {
+        I2.c = partner->c;
+        I2.off = partner->off;
+        I2.p_far = far_end(*partner, partner_a, I2.p_lo, I2.p_hi);
+        if (partner->value >= I2.p_lo && partner->value <= I2.p_hi) I2.use = partner->runs;
+      }
+      const std::string pname = b1.name + "+" + I2.c->name;
+      say("pair: " + b1.name + " leaves chi-square " + fixed(b1.chi2, 1) + " (p = " + number_text(p_one, 2) + "); " +
+          I2.c->name + "'s signature explains " + fixed(partner_gain, 1) + " of it");
+      std::vector<Run> pb;
+      for (Eigen::Index r0 = 0; r0 < free_pts.runs(); ++r0)
+        for (double f1 : {0.5, 1.0})
+          for (double f2 : {0.5, 1.0})
+            for (std::size_t j = 0; j < recs().size(); ++j)
+              for (std::uint64_t seed : design_seeds_) {
+                Run run;
+                run.j = j;
+                run.x = free_pts.points.row(r0).transpose();
+                run.on = {{I1.c, I1.off + f1 * (I1.p_far - I1.off)}, {I2.c, I2.off + f2 * (I2.p_far - I2.off)}};
+                run.seed = seed;
+                pb.push_back(run);
+              }
+      const std::vector<std::size_t> pidx = execute(pb, "fit the pair " + pname);
+      std::set<std::size_t> uses(pidx.begin(), pidx.end());
+      uses.insert(I1.use.begin(), I1.use.end());
+      uses.insert(I2.use.begin(), I2.use.end());
+      std::vector<ParameterRange> ranges = free_;
+      ranges.push_back({I1.c->name, I1.p_lo, I1.p_hi});
+      ranges.push_back({I2.c->name, I2.p_lo, I2.p_hi});
+      std::vector<bool> have;
+      const std::vector<ResponseModel> models =
+          fit_models(std::vector<std::size_t>(uses.begin(), uses.end()), ParameterSpace(ranges), {{I1.c, I1.off}, {I2.c, I2.off}}, have);
+      CandidateOutcome out;
+      out.name = pname;
+      out.members = {I1.c->name, I2.c->name};
+      out.status = "screened";
+      out.screening_gain = partner_gain;
+      out.screening_cosine = out.screening_amplitude = kNaN;
+      out.runs = pidx.size();
+      try {
+        const Fit f = solve(models, have, 0, false);
+        out.fitted = true;
+        out.status = "fitted";
+        out.free_values.assign(f.point.data(), f.point.data() + Eigen::Index(k));
+        out.strengths = {f.point[Eigen::Index(k)], f.point[Eigen::Index(k + 1)]};
+        out.strength = out.strengths[0];
+        out.strength_lo = f.lo[Eigen::Index(k)];
+        out.strength_hi = f.hi[Eigen::Index(k)];
+        out.chi2 = f.chi2;
+        out.aic = f.chi2 + 2.0 * double(k + 2);
+        out.heldout_z = heldout(models, have);
+        out.heldout_rms = rms(out.heldout_z);
+        out.heldout_chi2 = sum_sq(out.heldout_z);
+        say("fit the pair " + pname + ": " + I1.c->describe(out.strengths[0]) + " and " + I2.c->describe(out.strengths[1]) +
+            ", chi-square " + fixed(out.chi2, 1) + ", AIC " + fixed(out.aic, 1) + " (" + b1.name + " alone " + fixed(b1.aic, 1) +
+            "), held-out rms z " + fixed(out.heldout_rms, 2));
+      } catch (const std::exception& e) {
+        out.why = std::string("fit failed: ") + e.what();
+      }
+      screened.push_back(out);
+    }
+  }
+  // ---- the verdict: the best single candidate, then a pair only if it beats that one
+  auto gains = [&](const CandidateOutcome& c, double aic, double heldout_chi2) {
+    return aic - c.aic >= o_.min_aic_gain && c.heldout_chi2 < heldout_chi2;
+  };
   int best = -1;
   for (std::size_t i = 0; i < screened.size(); ++i) {
     const CandidateOutcome& c = screened[i];
-    if (!c.fitted) continue;
-    const double gain = res_.baseline_aic - c.aic;
-    if (gain < o_.min_aic_gain || !(c.heldout_chi2 < res_.baseline_heldout_chi2)) continue;
+    if (!c.fitted || !c.members.empty() || !gains(c, res_.baseline_aic, res_.baseline_heldout_chi2)) continue;
     if (best < 0 || c.heldout_chi2 < screened[std::size_t(best)].heldout_chi2) best = int(i);
+  }
+  const int best_single = best;
+  for (std::size_t i = 0; i < screened.size(); ++i) {
+    const CandidateOutcome& c = screened[i];
+    if (!c.fitted || c.members.empty()) continue;
+    const double ref_aic = best_single >= 0 ? screened[std::size_t(best_single)].aic : res_.baseline_aic;
+    const double ref_held = best_single >= 0 ? screened[std::size_t(best_single)].heldout_chi2 : res_.baseline_heldout_chi2;
+    if (gains(c, ref_aic, ref_held)) best = int(i);
   }
   for (std::size_t i = 0; i < screened.size(); ++i) {
     CandidateOutcome& c = screened[i];
     if (!c.fitted || int(i) == best) continue;
-    const double gain = res_.baseline_aic - c.aic;
+    const bool pair_vs_single = !c.members.empty() && best_single >= 0;
+    const std::string ref = pair_vs_single ? screened[std::size_t(best_single)].name + " alone" : "the baseline";
+    const double ref_aic = pair_vs_single ? screened[std::size_t(best_single)].aic : res_.baseline_aic;
+    const double ref_held = pair_vs_single ? screened[std::size_t(best_single)].heldout_chi2 : res_.baseline_heldout_chi2;
+    const double gain = ref_aic - c.aic;
     if (gain < o_.min_aic_gain)
-      c.why = "AIC gain " + fixed(gain, 1) + " over the baseline is below " + fixed(o_.min_aic_gain, 1);
-    else if (!(c.heldout_chi2 < res_.baseline_heldout_chi2))
-      c.why = "does not predict held-out conditions better than the baseline (held-out chi-square " + fixed(c.heldout_chi2, 1) +
-              " vs " + fixed(res_.baseline_heldout_chi2, 1) + ")";
+      c.why = "AIC gain " + fixed(gain, 1) + " over " + ref + " is below " + fixed(o_.min_aic_gain, 1);
+    else if (!(c.heldout_chi2 < ref_held))
+      c.why = "does not predict held-out conditions better than " + ref + " (held-out chi-square " + fixed(c.heldout_chi2, 1) +
+              " vs " + fixed(ref_held, 1) + ")";
     else
       c.why = "held-out chi-square " + fixed(c.heldout_chi2, 1) + " vs the winner's " +
               fixed(screened[std::size_t(best)].heldout_chi2, 1);
@@ -498,10 +638,16 @@ void Pipeline::screen_and_select() {
   std::vector<std::size_t> after_runs;
   if (best >= 0) {
     const CandidateOutcome& w = res_.candidates.front();
-    const Candidate* c = find_candidate(w.name);
+    std::vector<Mechanism> on;
+    if (w.members.empty()) on = {{find_candidate(w.name), w.strength}};
+    else on = {{find_candidate(w.members[0]), w.strengths[0]}, {find_candidate(w.members[1]), w.strengths[1]}};
     res_.winner = w.name;
     res_.verdict = w.name;
     res_.strength = w.strength;
+    for (const Mechanism& mm : on) {
+      res_.winner_members.push_back(mm.cand->name);
+      res_.winner_strengths.push_back(mm.p);
+    }
     res_.winner_free_values = w.free_values;
     Eigen::VectorXd x = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(k));
     for (std::size_t i = 0; i < k; ++i) x[Eigen::Index(i)] = w.free_values[i];
@@ -511,16 +657,15 @@ void Pipeline::screen_and_select() {
         Run run;
         run.j = j;
         run.x = x;
-        run.cand = c;
-        run.p = w.strength;
+        run.on = on;
         run.seed = seed;
         batch2.push_back(run);
       }
-    after_runs = execute(batch2, "refit " + c->name + " re-simulated");
+    after_runs = execute(batch2, "refit " + w.name + " re-simulated");
     res_.after = residual_rows(after_runs);
     std::vector<std::pair<std::string, double>> fv_named;
     for (std::size_t i = 0; i < k; ++i) fv_named.emplace_back(free_[i].name, w.free_values[i]);
-    a_.record_winner(res_, fv_named, *c, w.strength);
+    a_.record_winner(res_, fv_named, on);
     for (std::size_t j = 0; j < recs().size(); ++j) {
       AnalysisResult::Curve cv;
       for (std::size_t rr : after_runs)
@@ -536,7 +681,12 @@ void Pipeline::screen_and_select() {
     std::string second;
     if (res_.candidates.size() > 1 && res_.candidates[1].fitted)
       second = "; next " + res_.candidates[1].name + " (held-out chi-square " + fixed(res_.candidates[1].heldout_chi2, 1) + ")";
-    res_.conclusion = "Missing: " + c->physics + ". With " + c->describe(w.strength) + fv + " the held-out rms residual falls from " +
+    std::string physics, described;
+    for (std::size_t q = 0; q < on.size(); ++q) {
+      physics += (q ? " and " : "") + on[q].cand->physics;
+      described += (q ? " and " : "") + on[q].cand->describe(on[q].p);
+    }
+    res_.conclusion = "Missing: " + physics + ". With " + described + fv + " the held-out rms residual falls from " +
                       fixed(res_.baseline_heldout_rms, 2) + " to " + fixed(w.heldout_rms, 2) + " noise units (x " +
                       fixed(res_.baseline_heldout_rms / std::max(w.heldout_rms, 1e-9), 1) + "), AIC by " +
                       fixed(res_.baseline_aic - w.aic, 1) + second + ".";
@@ -546,20 +696,23 @@ void Pipeline::screen_and_select() {
 
 }  // namespace
 
+AnalysisResult run_analysis(const AnalysisOptions& o, ProtocolAdapter& a, AnalysisResult res) {
+  Pipeline p(o, a);
+  return p.run(std::move(res));
+}
+
 AnalysisResult analyse_triaxial(const AnalysisOptions& options) {
   options.validate();
   AnalysisResult res;
   TriaxialAdapter a(options, res);
-  Pipeline p(options, a);
-  return p.run(std::move(res));
+  return run_analysis(options, a, std::move(res));
 }
 
 AnalysisResult analyse_angle_of_repose(const AnalysisOptions& options) {
   options.validate_aor();
   AnalysisResult res;
   std::unique_ptr<ProtocolAdapter> a = make_aor_adapter(options, res);
-  Pipeline p(options, *a);
-  return p.run(std::move(res));
+  return run_analysis(options, *a, std::move(res));
 }
 
 }  // namespace regolith::discrepancy

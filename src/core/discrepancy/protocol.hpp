@@ -26,13 +26,18 @@ struct ComparedRecording {
   AnalysisResult::Curve curve;                 // the measured series for the plots (may be empty)
 };
 
+// A candidate switched on at strength p.
+struct Mechanism {
+  const Candidate* cand = nullptr;
+  double p = 0;
+};
+
 // One simulation the pipeline asks for: recording j's configuration with the free parameters set,
-// a candidate at strength p (cand == nullptr: the baseline), a packing seed.
+// the mechanisms switched on (none: the baseline; two: a candidate pair), a packing seed.
 struct SimulationRequest {
   std::size_t j = 0;
   std::vector<std::pair<std::string, double>> free;
-  const Candidate* cand = nullptr;
-  double p = 0;
+  std::vector<Mechanism> on;
   std::uint64_t seed = 0;
 };
 
@@ -65,10 +70,15 @@ class ProtocolAdapter {
   // One outcome per request, in order; a request whose configuration the protocol rejects gets
   // ok = false and the reason (it does not throw for one bad run).
   virtual std::vector<SimulationOutcome> simulate(const std::vector<SimulationRequest>& batch) = 0;
-  // The winner's configuration at the first recording's conditions into the result (material.yaml).
+  // The winner's configuration (one candidate or a pair) at the first recording's conditions into
+  // the result (material.yaml).
   virtual void record_winner(AnalysisResult& r, const std::vector<std::pair<std::string, double>>& free,
-                             const Candidate& c, double p) const = 0;
+                             const std::vector<Mechanism>& winner) const = 0;
 };
+
+// The pipeline of analysis.cpp on any adapter (analyse_triaxial and analyse_angle_of_repose call it
+// with theirs; the unit tests with an analytic one). res carries what the adapter filled in.
+AnalysisResult run_analysis(const AnalysisOptions& o, ProtocolAdapter& a, AnalysisResult res);
 
 // The angle-of-repose adapter (analysis_aor.cpp): loads the set and the baseline material,
 // resolves the angle_of_repose recordings (RecordingError, std::invalid_argument as

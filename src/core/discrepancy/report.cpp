@@ -99,6 +99,12 @@ std::string material_yaml(const AnalysisResult& r, const AnalysisOptions& o, con
   e << YAML::Key << "recording_set" << YAML::Value << from_folder(r.manifest, dir);
   e << YAML::Key << "mechanism" << YAML::Value << r.winner;
   e << YAML::Key << "strength" << YAML::Value << r.strength;
+  if (r.winner_members.size() > 1) {
+    e << YAML::Key << "strengths" << YAML::Value << YAML::BeginMap;
+    for (std::size_t i = 0; i < r.winner_members.size() && i < r.winner_strengths.size(); ++i)
+      e << YAML::Key << r.winner_members[i] << YAML::Value << r.winner_strengths[i];
+    e << YAML::EndMap;
+  }
   e << YAML::Key << "refitted" << YAML::Value << YAML::BeginMap;
   for (std::size_t i = 0; i < r.free_names.size() && i < r.winner_free_values.size(); ++i)
     e << YAML::Key << r.free_names[i] << YAML::Value << r.winner_free_values[i];
@@ -184,6 +190,12 @@ void write_report(const AnalysisResult& r, const AnalysisOptions& o, const std::
     e << YAML::Key << "verdict" << YAML::Value << r.verdict;
     e << YAML::Key << "winner" << YAML::Value << r.winner;
     e << YAML::Key << "strength" << YAML::Value << r.strength;
+    if (r.winner_members.size() > 1) {
+      e << YAML::Key << "strengths" << YAML::Value << YAML::BeginMap;
+      for (std::size_t i = 0; i < r.winner_members.size() && i < r.winner_strengths.size(); ++i)
+        e << YAML::Key << r.winner_members[i] << YAML::Value << r.winner_strengths[i];
+      e << YAML::EndMap;
+    }
     e << YAML::Key << "sentence" << YAML::Value << r.sentence;
     e << YAML::Key << "conclusion" << YAML::Value << r.conclusion;
     e << YAML::Key << "baseline" << YAML::Value << YAML::BeginMap;
@@ -203,9 +215,15 @@ void write_report(const AnalysisResult& r, const AnalysisOptions& o, const std::
     e << YAML::Key << "candidates" << YAML::Value << YAML::BeginSeq;
     for (const CandidateOutcome& c : r.candidates) {
       e << YAML::BeginMap << YAML::Key << "name" << YAML::Value << c.name << YAML::Key << "status" << YAML::Value << c.status;
-      if (c.status != "unavailable")
+      if (c.status != "unavailable" && c.members.empty())
         e << YAML::Key << "screening_gain" << YAML::Value << c.screening_gain << YAML::Key << "screening_cosine" << YAML::Value
           << c.screening_cosine;
+      if (c.fitted && !c.members.empty()) {
+        e << YAML::Key << "strengths" << YAML::Value << YAML::BeginMap;
+        for (std::size_t i = 0; i < c.members.size() && i < c.strengths.size(); ++i)
+          e << YAML::Key << c.members[i] << YAML::Value << c.strengths[i];
+        e << YAML::EndMap;
+      }
       if (c.fitted)
         e << YAML::Key << "strength" << YAML::Value << c.strength << YAML::Key << "aic" << YAML::Value << c.aic << YAML::Key
           << "heldout_rms_z" << YAML::Value << c.heldout_rms;
@@ -246,11 +264,16 @@ void write_report(const AnalysisResult& r, const AnalysisOptions& o, const std::
       << "|---|---|---|---|---|---|---|---|---|\n";
     m << "| - | (baseline) | - | - | - | - | " << f(r.baseline_aic, 1) << " | " << f(r.baseline_heldout_rms, 2) << " | |\n";
     int rank = 1;
-    for (const CandidateOutcome& c : r.candidates)
-      m << "| " << rank++ << " | " << c.name << " | " << c.status << " | "
-        << (c.status == "unavailable" ? "-" : f(c.screening_gain, 1)) << " | "
-        << (c.status == "unavailable" ? "-" : f(c.screening_cosine, 2)) << " | " << (c.fitted ? t(c.strength, 3) : "-") << " | "
+    for (const CandidateOutcome& c : r.candidates) {
+      const bool screened_alone = c.status != "unavailable" && c.members.empty();
+      std::string strength = "-";
+      if (c.fitted && c.members.empty()) strength = t(c.strength, 3);
+      else if (c.fitted)
+        for (std::size_t i = 0; i < c.strengths.size(); ++i) strength = (i ? strength + ", " : "") + t(c.strengths[i], 3);
+      m << "| " << rank++ << " | " << c.name << " | " << c.status << " | " << (screened_alone ? f(c.screening_gain, 1) : "-")
+        << " | " << (screened_alone ? f(c.screening_cosine, 2) : "-") << " | " << strength << " | "
         << (c.fitted ? f(c.aic, 1) : "-") << " | " << (c.fitted ? f(c.heldout_rms, 2) : "-") << " | " << c.why << " |\n";
+    }
     m << "\n## Before / after (re-simulated at every recording, " << "all packing seeds)\n\n"
       << "| recording | observable | measured | baseline | z | with the winner | z |\n|---|---|---|---|---|---|---|\n";
     for (std::size_t i = 0; i < r.before.size(); ++i) {
