@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "calibration/parameter_names.hpp"
+#include "discrepancy/aor_observables.hpp"
 #include "discrepancy/candidates.hpp"
 #include "discrepancy/observables.hpp"
 #include "io/recordings.hpp"
@@ -67,41 +68,63 @@ std::size_t MismatchPlan::expected_runs() const {
   const std::size_t levels = k == 1 ? std::size_t(o.baseline_levels) : 2 * (1 + 2 * k + k * (k - 1) / 2);
   const std::size_t sd = std::size_t(o.design_seeds), all = sd + std::size_t(o.noise_seeds);
   const std::size_t fits = std::min<std::size_t>(std::size_t(o.max_fits), screened);
-  return recordings * (levels * sd + all + screened * sd + 6 * fits * sd + all);
+  // a pair: the free parameters' points (3 for one, else 2 k + 2) x 2 x 2 strengths
+  const std::size_t pair = o.fit_pairs && screened >= 2 ? 4 * (k == 1 ? 3 : 2 * k + 2) : 0;
+  return recordings * (levels * sd + all + screened * sd + 6 * fits * sd + pair * sd + all);
 }
 
-MismatchPlan mismatch_plan_from_request(const regolith::ExplainMismatch::Request& req, const CalibrationNodeSettings& s) {
-  MismatchPlan plan;
+namespace {
+
+// What differs between the two protocols the analysis simulates; the checks of
+// mismatch_plan_from_request are the same for both.
+void apply_baseline(TriaxialConfig& c, const calibration::MaterialFile& mf) { apply_material(c, mf); }
+void apply_baseline(AorConfig& c, const calibration::MaterialFile& mf) { mf.apply_to(c); }
+// The protocol's base (the request's file or the node's default, with the request's parameters
+// set) into the options, which are then checked (unknown or repeated candidates name candidates[i]).
+void set_base(discrepancy::AnalysisOptions& o, const TriaxialConfig& base) {
+  o.base = base;
+  o.validate();
+}
+void set_base(discrepancy::AnalysisOptions& o, const AorConfig& base) {
+  o.aor_base = base;
+  o.validate_aor();
+}
+const char* protocol_name(const TriaxialConfig&) { return "triaxial"; }
+const char* protocol_name(const AorConfig&) { return "angle-of-repose"; }
+// The recordings at their conditions (what the protocol cannot simulate throws) and how many of
+// the candidates named can be switched on.
+std::size_t resolve(const RecordingSet& set, const TriaxialConfig& model, const discrepancy::AnalysisOptions& o,
+                    const std::vector<std::string>& names, std::size_t& screened) {
+  const std::vector<discrepancy::TriaxialTarget> targets = discrepancy::resolve_targets(set, model, o.targets);
+  for (const std::string& n : names)
+    if (!targets.empty() && discrepancy::find_candidate(n)->unavailable(targets.front().config).empty()) ++screened;
+  return targets.size();
+}
+std::size_t resolve(const RecordingSet& set, const AorConfig& model, const discrepancy::AnalysisOptions& o,
+                    const std::vector<std::string>& names, std::size_t& screened) {
+  const std::vector<discrepancy::AorRecordingTarget> targets =
+      discrepancy::resolve_aor_recordings(set, model, o.assumed_angle_std_deg);
+  if (targets.size() < 2)
+    throw std::invalid_argument("one angle_of_repose recording; the mismatch analysis needs at least 2 conditions");
+  for (const std::string& n : names) {
+    const discrepancy::Candidate* c = discrepancy::find_candidate(n);
+    if (c->apply_aor && c->aor_unavailable && c->aor_unavailable(targets.front().config).empty()) ++screened;
+  }
+  return targets.size();
+}
+
+// The request checked against one protocol (Config: TriaxialConfig or AorConfig), base its
+// node default.
+template <class Config>
+void plan_protocol(const regolith::ExplainMismatch::Request& req, const RecordingSet& set, Config base, MismatchPlan& plan) {
   discrepancy::AnalysisOptions& o = plan.options;
   std::error_code ec;
-  // ---- recordings
-  if (req.recordings.empty())
-    throw std::invalid_argument("recordings: empty; give a recording-set folder or its manifest.yaml");
-  if (!fs::exists(req.recordings, ec)) throw std::invalid_argument("recordings: '" + req.recordings + "' not found");
-  if (fs::is_directory(req.recordings, ec) && !fs::is_regular_file(fs::path(req.recordings) / "manifest.yaml", ec))
-    throw std::invalid_argument("recordings: '" + req.recordings + "' holds no manifest.yaml");
-  RecordingSet set;
-  try {
-    set = load_recording_set(req.recordings);
-  } catch (const std::exception& e) {
-    throw std::invalid_argument("recordings: " + std::string(e.what()));
-  }
-  if (set.of_test(RecordingTest::Triaxial).empty()) {
-    std::string held;
-    for (const Recording& r : set.recordings)
-      if (held.find(r.test_name) == std::string::npos) held += (held.empty() ? "" : ", ") + r.test_name;
-    throw std::invalid_argument("recordings: '" + set.manifest_path + "' holds no triaxial recording (it holds: " +
-                                (held.empty() ? "none" : held) +
-                                "); the mismatch analysis simulates triaxial recordings only");
-  }
-  o.recording_set = req.recordings;
   // ---- the protocol
-  TriaxialConfig base = s.triaxial.base;
   if (!req.config_yaml.empty()) {
     if (!fs::is_regular_file(req.config_yaml, ec))
       throw std::invalid_argument("config_yaml: '" + req.config_yaml + "' not found");
     try {
-      base = TriaxialConfig::load(req.config_yaml);
+      base = Config::load(req.config_yaml);
     } catch (const std::exception& e) {
       throw std::invalid_argument("config_yaml: " + std::string(e.what()));
     }
@@ -111,7 +134,7 @@ MismatchPlan mismatch_plan_from_request(const regolith::ExplainMismatch::Request
   if (req.parameter_values.size() != req.parameter_names.size())
     throw std::invalid_argument("parameter_values: " + std::to_string(req.parameter_values.size()) + " values for " +
                                 std::to_string(req.parameter_names.size()) + " parameter_names");
-  calibration::check_parameter_names(req.parameter_names, TriaxialConfig::parameter_names());
+  calibration::check_parameter_names(req.parameter_names, Config::parameter_names());
   for (std::size_t i = 0; i < req.parameter_names.size(); ++i) {
     const std::string& n = req.parameter_names[i];
     const double v = req.parameter_values[i];
@@ -127,14 +150,13 @@ MismatchPlan mismatch_plan_from_request(const regolith::ExplainMismatch::Request
     }
     o.overrides.emplace_back(n, v);
   }
-  o.base = base;
   // ---- baseline material
   if (req.baseline.empty())
     throw std::invalid_argument("baseline: empty; give the material file of the model under test");
   if (!fs::is_regular_file(req.baseline, ec)) throw std::invalid_argument("baseline: '" + req.baseline + "' not found");
-  TriaxialConfig model = base;
+  Config model = base;
   try {
-    apply_material(model, calibration::read_material_yaml(req.baseline));
+    apply_baseline(model, calibration::read_material_yaml(req.baseline));
   } catch (const std::exception& e) {
     throw std::invalid_argument("baseline: " + std::string(e.what()));
   }
@@ -142,7 +164,8 @@ MismatchPlan mismatch_plan_from_request(const regolith::ExplainMismatch::Request
     for (const auto& [n, v] : o.overrides) model.set_parameter(n, v);
     model.validate();
   } catch (const std::exception& e) {
-    throw std::invalid_argument("baseline: '" + req.baseline + "': the triaxial protocol rejects it: " + e.what());
+    throw std::invalid_argument("baseline: '" + req.baseline + "': the " + protocol_name(model) +
+                                " protocol rejects it: " + e.what());
   }
   o.baseline_material = req.baseline;
   // ---- free parameters
@@ -152,7 +175,7 @@ MismatchPlan mismatch_plan_from_request(const regolith::ExplainMismatch::Request
   if (req.free_upper.size() != req.free_parameter_names.size())
     throw std::invalid_argument("free_upper: " + std::to_string(req.free_upper.size()) + " values for " +
                                 std::to_string(req.free_parameter_names.size()) + " free_parameter_names");
-  calibration::check_parameter_names(req.free_parameter_names, TriaxialConfig::parameter_names(), "free_parameter_names");
+  calibration::check_parameter_names(req.free_parameter_names, Config::parameter_names(), "free_parameter_names");
   for (std::size_t i = 0; i < req.free_parameter_names.size(); ++i) {
     const std::string& n = req.free_parameter_names[i];
     if (is_condition(n))
@@ -165,7 +188,7 @@ MismatchPlan mismatch_plan_from_request(const regolith::ExplainMismatch::Request
       throw std::invalid_argument(idx("free_lower", i) + " (" + n + ") = " + fmt(lo) + " must be below " +
                                   idx("free_upper", i) + " = " + fmt(hi));
     for (double v : {lo, hi}) {
-      TriaxialConfig probe = model;
+      Config probe = model;
       try {
         probe.set_parameter(n, v);
         probe.validate();
@@ -188,20 +211,42 @@ MismatchPlan mismatch_plan_from_request(const regolith::ExplainMismatch::Request
   if (req.alpha > 0) o.alpha = req.alpha;
   // ---- candidates (unknown or repeated names: AnalysisOptions::validate names candidates[i])
   o.candidates = req.candidates;
-  o.validate();
-  // ---- the recordings at their conditions: what the protocol cannot simulate is refused now
-  std::vector<discrepancy::TriaxialTarget> targets;
-  try {
-    targets = discrepancy::resolve_targets(set, model, o.targets);
-  } catch (const std::exception& e) {
-    throw std::invalid_argument("recordings: " + std::string(e.what()));
-  }
-  plan.recordings = targets.size();
+  set_base(o, base);
   std::vector<std::string> names = o.candidates;
   if (names.empty())
     for (const discrepancy::Candidate& c : discrepancy::candidate_library()) names.push_back(c.name);
-  for (const std::string& n : names)
-    if (!targets.empty() && discrepancy::find_candidate(n)->unavailable(targets.front().config).empty()) ++plan.screened;
+  // ---- the recordings at their conditions: what the protocol cannot simulate is refused now
+  try {
+    plan.recordings = resolve(set, model, o, names, plan.screened);
+  } catch (const std::exception& e) {
+    throw std::invalid_argument("recordings: " + std::string(e.what()));
+  }
+}
+
+}  // namespace
+
+MismatchPlan mismatch_plan_from_request(const regolith::ExplainMismatch::Request& req, const CalibrationNodeSettings& s) {
+  MismatchPlan plan;
+  discrepancy::AnalysisOptions& o = plan.options;
+  std::error_code ec;
+  // ---- recordings
+  if (req.recordings.empty())
+    throw std::invalid_argument("recordings: empty; give a recording-set folder or its manifest.yaml");
+  if (!fs::exists(req.recordings, ec)) throw std::invalid_argument("recordings: '" + req.recordings + "' not found");
+  if (fs::is_directory(req.recordings, ec) && !fs::is_regular_file(fs::path(req.recordings) / "manifest.yaml", ec))
+    throw std::invalid_argument("recordings: '" + req.recordings + "' holds no manifest.yaml");
+  RecordingSet set;
+  try {
+    set = load_recording_set(req.recordings);
+    // triaxial or angle_of_repose: a set of one of them (a mixed set, or a test the analysis does
+    // not simulate, is refused naming the recording's line)
+    plan.protocol = discrepancy::analysis_protocol_of(set);
+  } catch (const std::exception& e) {
+    throw std::invalid_argument("recordings: " + std::string(e.what()));
+  }
+  o.recording_set = req.recordings;
+  if (plan.protocol == "angle_of_repose") plan_protocol(req, set, s.calibration.base, plan);
+  else plan_protocol(req, set, s.triaxial.base, plan);
   // ---- report folder
   if (!req.out_dir.empty() && fs::exists(req.out_dir, ec) && !fs::is_directory(req.out_dir, ec))
     throw std::invalid_argument("out_dir: '" + req.out_dir + "' is a file, not a folder");

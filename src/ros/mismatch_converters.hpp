@@ -17,7 +17,8 @@ namespace regolith::ros_interface {
 struct MismatchPlan {
   discrepancy::AnalysisOptions options;
   std::string out_dir;               // "" = the node's <output_root>/mismatch/<run id>
-  std::size_t recordings = 0;        // triaxial recordings the analysis simulates
+  std::string protocol = "triaxial"; // triaxial | angle_of_repose: what the set holds
+  std::size_t recordings = 0;        // recordings the analysis simulates
   std::size_t screened = 0;          // available candidates it screens
   // Simulations the analysis runs at most (baseline design, noise, screening, fits, refit): the
   // denominator of the progress messages' fraction_done.
@@ -25,12 +26,16 @@ struct MismatchPlan {
 };
 
 // Throws std::invalid_argument whose message starts with the request field at fault: recordings
-// (empty, not found, no manifest.yaml, malformed: file, line and key, no triaxial recording, a
-// recording the protocol cannot simulate), baseline (empty, not found, does not load, rejected by
+// (empty, not found, no manifest.yaml, malformed: file, line and key, a set that mixes triaxial and
+// angle_of_repose recordings or holds a test the analysis does not simulate, a recording the
+// protocol cannot simulate, one angle_of_repose recording only), baseline (empty, not found, does not load, rejected by
 // the protocol), config_yaml, parameter_names[i] / parameter_values[i] (name), free_parameter_names[i],
 // free_lower[i] / free_upper[i] (name), candidates[i] (unknown, repeated), design_seeds,
 // noise_seeds, fits, seed (negative), sample_scale, particle_scale, alpha, out_dir (a file).
-// Reads the recording set and the material file; runs nothing.
+// A set of triaxial recordings is checked against the triaxial protocol (config_yaml a triaxial
+// file, the node's ~triaxial base), a set of angle_of_repose recordings against the AoR protocol
+// (config_yaml an AoR file, the node's ~aor base). Reads the recording set and the material file;
+// runs nothing.
 MismatchPlan mismatch_plan_from_request(const regolith::ExplainMismatch::Request& req, const CalibrationNodeSettings& s);
 
 // The request of startup_task explain_mismatch (~mismatch/*).

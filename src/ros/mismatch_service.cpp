@@ -9,6 +9,7 @@
 #include <mutex>
 #include <stdexcept>
 
+#include "calibration/aor_calibration.hpp"
 #include "calibration/triaxial_calibration.hpp"
 #include "discrepancy/report.hpp"
 #include "io/recordings.hpp"
@@ -35,14 +36,15 @@ class MismatchProgress {
     publish(phase_, line);
   }
 
-  // A batch of simulations through `inner`, reporting its runs' progress.
-  std::vector<TriaxialResult> batch(const calibration::TriaxialBatchRunner& inner,
-                                    const std::vector<TriaxialConfig>& configs) {
+  // A batch of simulations (triaxial or angle of repose) through `inner`, reporting its runs'
+  // progress.
+  template <class Runner, class Config>
+  auto batch(const Runner& inner, const std::vector<Config>& configs) {
     {
       std::lock_guard<std::mutex> l(m_);
       running_.assign(configs.size(), 0.0);
     }
-    std::vector<TriaxialResult> out = inner(configs, [&](std::size_t i, const TriaxialProgress& p) {
+    auto out = inner(configs, [&](std::size_t i, const auto& p) {
       ctx_.check_cancel();
       std::lock_guard<std::mutex> l(m_);
       if (i < running_.size()) running_[i] = p.fraction_done;
@@ -119,15 +121,21 @@ void MismatchService::run_locked(const MismatchPlan& plan, regolith::ExplainMism
   discrepancy::AnalysisOptions o = plan.options;
   o.output_dir = out;
   MismatchProgress progress(ctx_, id, plan.expected_runs());
-  // The runner of the node's other triaxial work (/run_triaxial, triaxial /calibrate).
+  // The runners of the node's other work (/run_triaxial and triaxial /calibrate; /calibrate of an
+  // angle of repose).
   const calibration::TriaxialBatchRunner inner = settings_.in_process
                                                      ? calibration::triaxial_in_process_runner()
                                                      : calibration::triaxial_campaign_runner(settings_.campaign);
+  const calibration::AorBatchRunner inner_aor = settings_.in_process ? calibration::in_process_runner()
+                                                                     : calibration::campaign_batch_runner(settings_.campaign);
   o.runner = [&](const std::vector<TriaxialConfig>& configs, const TriaxialBatchProgressFn&) {
     return progress.batch(inner, configs);
   };
+  o.aor_runner = [&](const std::vector<AorConfig>& configs, const AorBatchProgressFn&) {
+    return progress.batch(inner_aor, configs);
+  };
   o.progress = [&](const std::string& line) { progress.step(line); };
-  ROS_INFO_STREAM("explain_mismatch " << id << ": " << plan.recordings << " recordings of " << o.recording_set
+  ROS_INFO_STREAM("explain_mismatch " << id << ": " << plan.recordings << " " << plan.protocol << " recordings of " << o.recording_set
                                       << " against " << o.baseline_material << ", " << plan.screened
                                       << " candidates, up to " << plan.expected_runs() << " simulations ("
                                       << (settings_.in_process ? std::string("in process")
@@ -139,7 +147,8 @@ void MismatchService::run_locked(const MismatchPlan& plan, regolith::ExplainMism
     std::error_code ec;
     fs::create_directories(out, ec);
     if (ec) throw std::runtime_error("out_dir: cannot create '" + out + "': " + ec.message());
-    const discrepancy::AnalysisResult r = discrepancy::analyse_triaxial(o);
+    const discrepancy::AnalysisResult r = plan.protocol == "angle_of_repose" ? discrepancy::analyse_angle_of_repose(o)
+                                                                             : discrepancy::analyse_triaxial(o);
     discrepancy::write_report(r, o, out);
     res.result = to_msg(r, id, out, ctx_.frame_id());
     result_pub_.publish(res.result);

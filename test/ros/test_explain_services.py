@@ -9,8 +9,9 @@ of half a second of CPU each, run once through the service and once through the 
 
 Asserts, in this order (unittest runs the tests by name):
   01 bad requests are answered at once with success: false and a message naming the field
-     (recordings missing / empty / without manifest / without triaxial recordings, baseline
-     missing / empty / malformed, unknown candidate, negative seeds and counts, unknown protocol
+     (recordings missing / empty / without manifest, baseline
+     missing / empty / malformed, one angle_of_repose recording, a mixed set, a triaxial
+     config_yaml for an AoR set, unknown candidate, negative seeds and counts, unknown protocol
      parameter, bad free range, bad scale, missing config_yaml)
   02 the real analysis through the service: success; a second request while it runs is answered
      "busy" (~queue_timeout 1 s); its answer is the one regolith_explain prints and writes for the
@@ -20,7 +21,10 @@ Asserts, in this order (unittest runs the tests by name):
      test wrote, not a stored number) and the held-out error falls; the latched /mismatch/result
      carries the same result; progress on /calibration/progress ends with "done"; the report
      folder and the improved material file exist
-  03 the node still answers after that
+  03 an angle-of-repose set (rolling resistance 0.4 concealed in 500-grain piles at three gravities
+     and two grain sizes) through the same service: the AoR protocol runs, the mechanism is named
+     and the held-out error falls
+  04 the node still answers after that
 """
 import math
 import os
@@ -55,6 +59,22 @@ CANDIDATES = ["rolling_resistance", "stiffness"]
 FREE = ("friction", 0.2, 1.0)
 OVERRIDES = (("inertial_number", 1e-2),)
 FITS, NOISE_SEEDS, SEED = 1, 1, 500
+# The angle-of-repose case: a friction-only baseline (rough plate), a tiny pile.
+AOR_BASELINE = os.path.join(ROOT, "test", "data", "mismatch", "aor_friction_only.yaml")
+AOR_TRUTH = ("rolling_resistance", 0.4)
+AOR_CANDIDATES = ["rolling_resistance", "damping"]
+# The protocol file carries the baseline's physics too, so that the generated truth differs from
+# the baseline only by the concealed mechanism (and its friction of 0.5).
+AOR_PROTOCOL = """method: cylinder_lift
+geometry: {plate_diameter: 0.08, cylinder_diameter: 0.024, cylinder_height: 0.04, lift_speed: 0.1}
+particles: {count: 500, d50: 3.0e-3}
+material: {name: tiny_aor, density: 2650, youngs_modulus: 2.0e6, poisson_ratio: 0.3}
+contact: {normal: hertz, damping: restitution, tangential: linear_coulomb, rolling: linear_spring_limit, adhesion: none, bond: none}
+particle_particle: {restitution: 0.5, friction: 0.3, rolling_friction: 0}
+particle_wall: {restitution: 0.5, friction: 0.5, rolling_friction: 0.5}
+run: {threads: 1, max_time: 6}
+measure: {num_sections: 18, bin_width_d50: 0.5, min_fit_fraction: 0.6}
+"""
 
 
 def close(a, b, rel=1e-6):
@@ -82,6 +102,16 @@ class TestExplainServices(unittest.TestCase):
         for kv in CELL:
             cmd += ["--set", kv]
         subprocess.run(cmd, check=True, env=cls.env())
+        # An angle-of-repose set: rolling resistance 0.4 in piles of 500 soft 3 mm spheres lifted
+        # out of a cylinder, three gravities x two grain sizes, 1 deg of noise.
+        cls.aor_protocol = os.path.join(cls.tmp, "aor_tiny.yaml")
+        with open(cls.aor_protocol, "w") as f:
+            f.write(AOR_PROTOCOL)
+        cls.aor_set = os.path.join(cls.tmp, "aor_set")
+        subprocess.run([cls.tool, "--generate", cls.aor_set, "--test", "angle_of_repose", "--key",
+                        os.path.join(cls.tmp, "aor_key.yaml"), "--mechanism", AOR_TRUTH[0], "--strength", str(AOR_TRUTH[1]),
+                        "--config", cls.aor_protocol, "--set", "friction=0.5", "--angle-noise", "1.0",
+                        "--noise-seed", "77", "--set", "run.seed=41", "--processes", "1"], check=True, env=cls.env())
 
     @staticmethod
     def env():
@@ -137,8 +167,21 @@ class TestExplainServices(unittest.TestCase):
                               "material: rostest simulant\nrecordings:\n  - id: aor-earth\n    test: angle_of_repose\n"
                               "    conditions: {gravity_m_s2: 9.81, method: cylinder_lift}\n"
                               "    measured: {angle_of_repose_deg: 20.0}\n")
-        res = self.call_fast(self.request(recordings=os.path.dirname(aor_only)), "recordings")
-        self.assertIn("triaxial", res.message)
+        # one angle of repose: leave-one-condition-out needs two conditions
+        res = self.call_fast(self.request(recordings=os.path.dirname(aor_only), config_yaml=self.aor_protocol,
+                                          parameter_names=[], parameter_values=[]), "recordings")
+        self.assertIn("at least 2", res.message)
+        mixed = self.write("mixed/manifest.yaml",
+                           "material: rostest simulant\nrecordings:\n  - id: aor-earth\n    test: angle_of_repose\n"
+                           "    conditions: {gravity_m_s2: 9.81, method: cylinder_lift}\n"
+                           "    measured: {angle_of_repose_deg: 20.0}\n"
+                           "  - id: tx\n    test: triaxial\n    conditions: {confining_stress_pa: 1e4, gravity_m_s2: 9.81}\n"
+                           "    measured: {peak_deviatoric_stress_pa: 3e4}\n")
+        res = self.call_fast(self.request(recordings=os.path.dirname(mixed)), "recordings")
+        self.assertIn("split the set", res.message)
+        # an angle-of-repose set checked against the AoR protocol: a triaxial file is refused
+        self.call_fast(self.request(recordings=self.aor_set, baseline=AOR_BASELINE, parameter_names=[],
+                                    parameter_values=[]), "config_yaml")
         self.call_fast(self.request(baseline=""), "baseline")
         res = self.call_fast(self.request(baseline=os.path.join(self.tmp, "none.yaml")), "baseline")
         self.assertIn("none.yaml", res.message)
@@ -266,7 +309,26 @@ class TestExplainServices(unittest.TestCase):
         for phase in ("baseline design", "screening (2 candidates)", "verdict"):
             self.assertIn(phase, phases)
 
-    def test_03_still_serving(self):
+    def test_03_angle_of_repose_set(self):
+        """An angle-of-repose set through the service: the AoR protocol, the concealed mechanism named."""
+        out = os.path.join(self.tmp, "aor_report")
+        req = self.request(recordings=self.aor_set, baseline=AOR_BASELINE, candidates=list(AOR_CANDIDATES),
+                           config_yaml=self.aor_protocol, parameter_names=[], parameter_values=[], out_dir=out)
+        res = self.explain(req)
+        self.assertTrue(res.success, res.message)
+        r = res.result
+        self.assertEqual(len(r.before), 6)
+        self.assertEqual({b.observable for b in r.before}, {"angle_of_repose_deg"})
+        self.assertLess(r.baseline_p_value, 0.01)
+        self.assertEqual(r.verdict, AOR_TRUTH[0], r.conclusion)
+        self.assertTrue(r.winner_parameter.startswith("rolling_friction"), r.winner_parameter)
+        self.assertLess(r.improved_heldout_rms, r.baseline_heldout_rms)
+        for f in ("report.md", "result.yaml", "residuals.csv", "curves.csv", "material.yaml"):
+            self.assertTrue(os.path.isfile(os.path.join(out, f)), f)
+        with open(os.path.join(out, "result.yaml")) as f:
+            self.assertEqual(yaml.safe_load(f)["protocol"], "angle_of_repose")
+
+    def test_04_still_serving(self):
         self.call_fast(self.request(recordings=""), "recordings")
 
 
