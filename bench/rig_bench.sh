@@ -30,7 +30,9 @@ export ROS_MASTER_URI=http://localhost:$port
 export OMP_WAIT_POLICY=passive
 work=$(mktemp -d)
 export ROS_HOME=$work/ros_home
-trap 'kill -INT $launch_pid 2>/dev/null; kill -INT $core_pid 2>/dev/null; sleep 2; kill -9 $launch_pid $core_pid 2>/dev/null; rm -rf "$work"' EXIT
+# (a script's background jobs ignore SIGINT: stop them with SIGTERM)
+stop() { for p in "$@"; do kill -TERM "$p" 2>/dev/null || true; done; for p in "$@"; do wait "$p" 2>/dev/null || true; done; }
+trap 'stop $launch_pid $core_pid; rm -rf "$work"' EXIT
 particles=$(awk '/^stats:/{s=1} s&&/^  particles:/{print $2; exit}' "$bed")
 echo "# rig_bench.sh $(basename "$(dirname "$bed")")/$(basename "$bed") ($particles grains); $(date -u +%Y-%m-%dT%H:%M:%SZ); commit $(git -C "$here" rev-parse --short HEAD 2>/dev/null || echo '?')"
 echo "# host: $(nproc) CPUs; load average $(cut -d' ' -f1-3 /proc/loadavg)"
@@ -52,8 +54,7 @@ for mode in $modes; do
     [ -n "$line" ] && break
     sleep 2
   done
-  kill -INT $launch_pid 2>/dev/null || true
-  wait $launch_pid 2>/dev/null || true
+  stop $launch_pid
   if [ -z "$line" ]; then
     echo "$mode: no rig run line within $limit s; the launch's last lines:"
     tail -15 "$work/$mode.log"

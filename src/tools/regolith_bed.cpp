@@ -212,6 +212,12 @@ int main(int argc, char** argv) {
                   1e9 * s / (n * double(steps)));
       std::printf("particle_steps_per_s %.4g\n", n * double(steps) / s);
       std::printf("peak_resident_bytes_per_grain %.0f\n", peak_rss_bytes() / n);
+      // what a step's cost follows (regolith_bench prints the same for the reference problem)
+      long wall_contacts = 0;
+      for (const auto& hs : w.wall_history()) wall_contacts += long(hs.size());
+      std::printf("contacts_per_particle %.3f (pair contacts x2 / N at the end) wall_contacts_per_particle %.3f\n",
+                  2.0 * double(w.touching_pairs()) / n, double(wall_contacts) / n);
+      std::printf("neighbor_pairs_per_particle %.3f\n", double(w.neighbors().pairs()) / n);
     } catch (const SimulationError& e) {
       std::fprintf(stderr, "regolith_bed: unstable: %s\n", e.what());
       return 3;
