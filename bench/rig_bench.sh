@@ -60,14 +60,16 @@ for mode in $modes; do
     tail -15 "$work/$mode.log"
     continue
   fi
+  line=$(echo "$line" | sed 's/\x1b\[[0-9;]*m//g')   # the log's colour codes
   echo "$line" | sed 's/^.*wheel_contact_node: //'
-  # wall W s: DEM D s, exchange E s (P %), Bullet B s, ROS R s
-  echo "$line" | python3 -c '
-import re, sys
+  # wall W s: DEM D s, exchange E s (P %), Bullet B s, ROS R s; the run simulates sink + ramp + drive
+  echo "$line" | SIM="$(python3 -c "print(${SINK:-0.03} + ${RAMP:-0.01} + ${DRIVE:-0.05})")" python3 -c '
+import os, re, sys
 s = sys.stdin.read()
 v = dict((k, float(x)) for k, x in re.findall(r"(wall|DEM|exchange|Bullet|ROS) ([-0-9.eE+]+) s", s))
-w, d = v["wall"], v["DEM"]
+w, d, sim = v["wall"], v["DEM"], float(os.environ["SIM"])
 print("shares of the wall time: DEM %.2f %%, exchange %.3f %%, Bullet %.3f %%, ROS %.3f %%; coupling and ROS add %.2f %% to the DEM"
-      % (100 * d / w, 100 * v["exchange"] / w, 100 * v["Bullet"] / w, 100 * v["ROS"] / w, 100 * (w - d) / d))'
+      % (100 * d / w, 100 * v["exchange"] / w, 100 * v["Bullet"] / w, 100 * v["ROS"] / w, 100 * (w - d) / d))
+print("simulated %.3g s in %.1f s of wall time: %.0f s of wall time per simulated second" % (sim, w, w / sim))'
 done
 echo "# done $(date -u +%Y-%m-%dT%H:%M:%SZ); load average $(cut -d' ' -f1-3 /proc/loadavg)"
