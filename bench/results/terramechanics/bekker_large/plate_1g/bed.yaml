@@ -1,0 +1,13 @@
+bed: $OUT/bed/bed.yaml
+length_m: 0.2
+width_m: 0.2
+depth_m: 0.08
+gravity_m_s2: 9.81
+d50_m: 0.003
+particles: 124962
+porosity: 0.4340658441630436
+bulk_density_kg_m3: 1641.2090519271735
+surface_mean_m: 0.0789423736289897
+surface_std_m: 0.0017587911652810822
+preparation_seconds: 1090.876835266
+material: config/materials/fjs1_calibrated.yaml
