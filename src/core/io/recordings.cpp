@@ -60,7 +60,7 @@ const std::vector<Names>& required_table() {
 const std::vector<Names>& known_conditions_table() {
   static const std::vector<Names> t{
       {"gravity_m_s2", "method", "particle_diameter_m", "funnel_outlet_diameter_m", "funnel_height_m",
-       "plate_diameter_m", "mass_kg"},
+       "cylinder_diameter_m", "lift_speed_m_s", "plate_diameter_m", "plate", "mass_kg"},
       {"confining_stress_pa", "gravity_m_s2", "sample_height_m", "sample_diameter_m", "porosity",
        "axial_strain_rate_1_s"},
       {"gravity_m_s2", "normal_load_n", "slip", "wheel_radius_m", "wheel_width_m", "grouser_count",
@@ -75,7 +75,7 @@ const std::vector<Names>& known_conditions_table() {
 }
 
 const std::vector<Names>& text_conditions_table() {
-  static const std::vector<Names> t{{"method"}, {}, {}, {"plate_shape", "soil"}, {"soil"}};
+  static const std::vector<Names> t{{"method", "plate"}, {}, {}, {"plate_shape", "soil"}, {"soil"}};
   return t;
 }
 
