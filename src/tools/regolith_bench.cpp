@@ -34,6 +34,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <random>
 #include <sstream>
@@ -153,11 +154,14 @@ void configure(World& w, int threads) {
 }
 
 // Random sequential insertion without overlap, fully inside the fill region (as insert/pack
-// with all_in yes): x, y in the disc of radius rc - r, z in [0.5 mm + r, hins - r].
-std::vector<Vec3> insert_column(long n, const Geometry& g) {
-  std::mt19937_64 rng(kSeed);
+// with all_in yes): n spheres of radius r, x, y in the disc of radius rc - r, z in
+// [0.5 mm + r, hins - r], drawn from rng; placed(p) is called for each accepted centre before the
+// next is drawn (so draws it makes from the same generator interleave as they always have).
+// `what` names the things placed in the error when they do not fit.
+std::vector<Vec3> insert_column(long n, const Geometry& g, double r, std::mt19937_64& rng, const char* what,
+                                const std::function<void(const Vec3&)>& placed = {}) {
   std::uniform_real_distribution<double> u(0.0, 1.0);
-  const double r = kRadius, d = 2 * r, zlo = 0.0005 + r, zhi = g.hins - r, rr = g.rc - r;
+  const double d = 2 * r, zlo = 0.0005 + r, zhi = g.hins - r, rr = g.rc - r;
   const int nx = int(2 * g.rc / d) + 1, nz = int(g.hins / d) + 1;
   std::vector<std::vector<int>> grid(std::size_t(nx) * nx * nz);
   auto cell = [&](const Vec3& p, int& cx, int& cy, int& cz) {
@@ -166,11 +170,11 @@ std::vector<Vec3> insert_column(long n, const Geometry& g) {
     cz = std::clamp(int(p.z() / d), 0, nz - 1);
   };
   std::vector<Vec3> pts;
-  pts.reserve(n);
+  pts.reserve(std::size_t(n));
   std::uint64_t tries = 0;
   while (long(pts.size()) < n) {
     if (++tries > 2000ull * std::uint64_t(n))
-      throw std::runtime_error("insertion: could not place all particles");
+      throw std::runtime_error(std::string("insertion: could not place all ") + what);
     const Vec3 p(rr * (2 * u(rng) - 1), rr * (2 * u(rng) - 1), zlo + (zhi - zlo) * u(rng));
     if (p.x() * p.x() + p.y() * p.y() > rr * rr) continue;
     int cx, cy, cz;
@@ -184,6 +188,7 @@ std::vector<Vec3> insert_column(long n, const Geometry& g) {
     if (!free) continue;
     grid[(std::size_t(cz) * nx + cy) * nx + cx].push_back(int(pts.size()));
     pts.push_back(p);
+    if (placed) placed(p);
   }
   return pts;
 }
@@ -240,35 +245,14 @@ ClumpColumn clump_column(const Args& a) {
 // Bounding spheres of radius rb inserted as insert_column's spheres, and random orientations.
 void add_clumps(World& w, const ClumpColumn& c) {
   std::mt19937_64 rng(kSeed);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
   std::normal_distribution<double> gauss(0.0, 1.0);
-  const Geometry& g = c.g;
-  const double r = c.tmpl.bounding_radius, d = 2 * r, zlo = 0.0005 + r, zhi = g.hins - r, rr = g.rc - r;
-  const int nx = int(2 * g.rc / d) + 1, nz = int(g.hins / d) + 1;
-  std::vector<std::vector<int>> grid(std::size_t(nx) * nx * nz);
-  std::vector<Vec3> pts;
   ClumpSet& cs = ClumpSet::of(w);
   cs.set_threads(w.settings().threads);
   const int ti = cs.add_template(c.tmpl);
-  std::uint64_t tries = 0;
-  while (long(pts.size()) < c.bodies) {
-    if (++tries > 2000ull * std::uint64_t(c.bodies)) throw std::runtime_error("insertion: could not place all clumps");
-    const Vec3 p(rr * (2 * u(rng) - 1), rr * (2 * u(rng) - 1), zlo + (zhi - zlo) * u(rng));
-    if (p.x() * p.x() + p.y() * p.y() > rr * rr) continue;
-    const int cx = std::clamp(int((p.x() + g.rc) / d), 0, nx - 1), cy = std::clamp(int((p.y() + g.rc) / d), 0, nx - 1),
-              cz = std::clamp(int(p.z() / d), 0, nz - 1);
-    bool free = true;
-    for (int z = std::max(cz - 1, 0); free && z <= std::min(cz + 1, nz - 1); ++z)
-      for (int y = std::max(cy - 1, 0); free && y <= std::min(cy + 1, nx - 1); ++y)
-        for (int x = std::max(cx - 1, 0); free && x <= std::min(cx + 1, nx - 1); ++x)
-          for (int k : grid[(std::size_t(z) * nx + y) * nx + x])
-            if ((pts[k] - p).squaredNorm() < d * d) { free = false; break; }
-    if (!free) continue;
-    grid[(std::size_t(cz) * nx + cy) * nx + cx].push_back(int(pts.size()));
-    pts.push_back(p);
+  insert_column(c.bodies, c.g, c.tmpl.bounding_radius, rng, "clumps", [&](const Vec3& p) {
     Quat q(gauss(rng), gauss(rng), gauss(rng), gauss(rng));
     cs.add(w, ti, 0, p, q.normalized());
-  }
+  });
 }
 
 // Translational kinetic energy of the bodies (a member carries its body's mass).
@@ -383,7 +367,8 @@ int prepare(const Args& a) {
   World w;
   configure(w, a.prep_threads);
   add_column_wall(w, g.rc).name = "column";
-  for (const Vec3& x : insert_column(a.n, g)) w.add_sphere(x, kRadius, 0);
+  std::mt19937_64 rng(kSeed);
+  for (const Vec3& x : insert_column(a.n, g, kRadius, rng, "particles")) w.add_sphere(x, kRadius, 0);
   w.initialise();
   const auto t0 = std::chrono::steady_clock::now();
   w.run(1);
