@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "world/clumps.hpp"
+#include "test_reference_law.hpp"
 #include "world/world.hpp"
 
 using namespace regolith;
@@ -26,17 +27,7 @@ void build_clump_heap(World& w, int threads, bool sort, bool fused, int slots = 
   w.settings().fused_pass = fused;
   w.settings().time_step_safety = 0.5;
   w.settings().skin = 0.3e-3;
-  Material m;
-  w.materials().add(m);
-  Interaction x;
-  x.restitution = 0.3;
-  x.friction = 0.5;
-  x.rolling_friction = 0.3;
-  w.materials().set_default_interaction(x);
-  ContactModelSpec spec;
-  spec.rolling = "epsd2";
-  w.set_contact_model(spec);
-  w.emplace_wall<PlaneWall>(Vec3(0, 0, 0), Vec3(0, 0, 1));
+  test::use_reference_law_on_floor(w);
   ClumpSet& cs = ClumpSet::of(w);
   cs.set_threads(threads);
   double reach = 0;

@@ -12,6 +12,7 @@
 
 #include "contact/kernel.hpp"
 #include "neighbor/neighbor_list.hpp"
+#include "test_reference_law.hpp"
 #include "world/world.hpp"
 
 using namespace regolith;
@@ -379,17 +380,7 @@ void build_heap(World& w, int threads, bool sort, int n = 1200) {
   w.settings().threads = threads;
   w.settings().spatial_sort = sort;
   w.settings().spatial_sort_min = 0;
-  Material m;
-  w.materials().add(m);
-  Interaction x;
-  x.restitution = 0.3;
-  x.friction = 0.5;
-  x.rolling_friction = 0.3;
-  w.materials().set_default_interaction(x);
-  ContactModelSpec spec;
-  spec.rolling = "epsd2";
-  w.set_contact_model(spec);
-  w.emplace_wall<PlaneWall>(Vec3(0, 0, 0), Vec3(0, 0, 1));
+  test::use_reference_law_on_floor(w);
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> u(-1, 1);
   const double r = 0.75e-3, a = 1.52e-3;
