@@ -392,6 +392,24 @@ void Pipeline::screen_and_select() {
   };
   const calibration::Design free_pts = k == 1 ? calibration::full_factorial(ParameterSpace(free_), 3)
                                               : calibration::latin_hypercube(ParameterSpace(free_), int(2 * k + 2), 11);
+  // A fit's outcome: the refitted free parameters, the strengths (the fitted point's `dims`
+  // coordinates after the free ones: none for a switch, which reads 1; a pair's two also in
+  // `strengths`), the chi-square, AIC with `added` parameters over the baseline's, held-out scores.
+  auto record_fit = [&](CandidateOutcome& out, const Fit& f, const std::vector<ResponseModel>& models,
+                        const std::vector<bool>& have, std::size_t dims, std::size_t added) {
+    out.fitted = true;
+    out.status = "fitted";
+    out.free_values.assign(f.point.data(), f.point.data() + Eigen::Index(k));
+    if (dims > 1) out.strengths.assign(f.point.data() + Eigen::Index(k), f.point.data() + Eigen::Index(k + dims));
+    out.strength = dims ? f.point[Eigen::Index(k)] : 1.0;
+    out.strength_lo = dims ? f.lo[Eigen::Index(k)] : 1.0;
+    out.strength_hi = dims ? f.hi[Eigen::Index(k)] : 1.0;
+    out.chi2 = f.chi2;
+    out.aic = f.chi2 + 2.0 * double(k + added);
+    out.heldout_z = heldout(models, have);
+    out.heldout_rms = rms(out.heldout_z);
+    out.heldout_chi2 = sum_sq(out.heldout_z);
+  };
   for (std::size_t i : to_fit) {
     CandidateOutcome& out = screened[i];
     const Candidate* c = find_candidate(out.name);
@@ -441,17 +459,7 @@ void Pipeline::screen_and_select() {
       out.why = std::string("fit failed: ") + e.what();
       continue;
     }
-    out.fitted = true;
-    out.status = "fitted";
-    out.free_values.assign(f.point.data(), f.point.data() + Eigen::Index(k));
-    out.strength = c->discrete ? 1.0 : f.point[Eigen::Index(k)];
-    out.strength_lo = c->discrete ? 1.0 : f.lo[Eigen::Index(k)];
-    out.strength_hi = c->discrete ? 1.0 : f.hi[Eigen::Index(k)];
-    out.chi2 = f.chi2;
-    out.aic = f.chi2 + 2.0 * double(k + 1);
-    out.heldout_z = heldout(models, have);
-    out.heldout_rms = rms(out.heldout_z);
-    out.heldout_chi2 = sum_sq(out.heldout_z);
+    record_fit(out, f, models, have, c->discrete ? 0 : 1, 1);
     if (!c->discrete) intervals[c->name] = Interval{c, s->off, p_far, p_lo, p_hi, use};
     fit_z[c->name] = f.z;
     say("fit " + c->name + ": " + c->describe(out.strength) + ", chi-square " + fixed(out.chi2, 1) + ", AIC " +
@@ -550,18 +558,7 @@ void Pipeline::screen_and_select() {
       out.runs = pidx.size();
       try {
         const Fit f = solve(models, have, 0, false);
-        out.fitted = true;
-        out.status = "fitted";
-        out.free_values.assign(f.point.data(), f.point.data() + Eigen::Index(k));
-        out.strengths = {f.point[Eigen::Index(k)], f.point[Eigen::Index(k + 1)]};
-        out.strength = out.strengths[0];
-        out.strength_lo = f.lo[Eigen::Index(k)];
-        out.strength_hi = f.hi[Eigen::Index(k)];
-        out.chi2 = f.chi2;
-        out.aic = f.chi2 + 2.0 * double(k + 2);
-        out.heldout_z = heldout(models, have);
-        out.heldout_rms = rms(out.heldout_z);
-        out.heldout_chi2 = sum_sq(out.heldout_z);
+        record_fit(out, f, models, have, 2, 2);
         say("fit the pair " + pname + ": " + I1.c->describe(out.strengths[0]) + " and " + I2.c->describe(out.strengths[1]) +
             ", chi-square " + fixed(out.chi2, 1) + ", AIC " + fixed(out.aic, 1) + " (" + b1.name + " alone " + fixed(b1.aic, 1) +
             "), held-out rms z " + fixed(out.heldout_rms, 2));
