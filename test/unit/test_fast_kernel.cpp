@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "contact/kernel.hpp"
+#include "geometry/cylinder_wall.hpp"
 #include "neighbor/neighbor_list.hpp"
 #include "test_reference_law.hpp"
 #include "world/world.hpp"
@@ -519,6 +520,64 @@ TEST(EngineMachinery, FusedPassGivesTheSameBits) {
       ASSERT_EQ(pa.v[i], pb.v[i]) << "threads " << threads;
       ASSERT_EQ(pa.w[i], pb.w[i]) << "threads " << threads;
       ASSERT_EQ(pa.f[i], pb.f[i]) << "threads " << threads;
+    }
+  }
+}
+
+// The wall loop's reach set (WorldSettings::wall_reach) skips only particles that no wall can
+// reach before the next list build: with walls that move (a piston coming down through the heap's
+// top, a bounded pin pushed across it, a side plane sliding along itself) and one switched off
+// midway, every particle and every wall load must keep the bits of the loop that visits all rows.
+TEST(EngineMachinery, WallReachSetGivesTheSameBits) {
+  // A still lattice of separate grains (no gravity: the list stands until a wall sets grains
+  // moving), swept by walls that come from afar: the reach set made before they arrive must be
+  // made again as they travel.
+  for (int threads : {1, 2}) {
+    World a, b;
+    for (World* w : {&a, &b}) {
+      w->settings().wall_reach = w == &a;
+      w->settings().gravity = Vec3::Zero();
+      w->settings().time_step = 6.5e-6;
+      w->settings().skin = 0.4e-3;
+      w->settings().threads = threads;
+      w->settings().spatial_sort_min = 0;
+      test::use_reference_law_on_floor(*w);
+      const double r = 0.75e-3, a_ = 2.5e-3;
+      for (int ix = 0; ix < 10; ++ix)
+        for (int iy = 0; iy < 10; ++iy)
+          for (int iz = 0; iz < 5; ++iz)  // heights staggered over 0.5 mm: the walls meet grains at every phase
+            w->add_sphere(Vec3(ix * a_, iy * a_, r + 1e-5 + iz * a_ + 0.5e-3 * ((ix * 7 + iy * 3) % 10) / 10.0), r, 0);
+      w->initialise();
+      auto& side = w->emplace_wall<PlaneWall>(Vec3(-r - 1e-5, 0, 0), Vec3(1, 0, 0));
+      side.velocity = Vec3(0, 0.3, 0);  // along itself: the plane stays, its point moves
+      auto& piston = w->emplace_wall<PlaneWall>(Vec3(0, 0, 0.03), Vec3(0, 0, -1));
+      piston.velocity = Vec3(0, 0, -3.0);  // reaches the top layer (11.5 mm) after 6 ms, the first to arrive
+      auto& pin = w->emplace_wall<CylinderWall>(Vec3(-32e-3, 11e-3, 0), Vec3(0, 0, 1), 1.5e-3, false, 0.0, 0.02);
+      pin.velocity = Vec3(3.0, 0, 0);  // bounded (screened by its bounding sphere): meets the lattice after 10 ms
+    }
+    std::size_t met[4] = {0, 0, 0, 0};  // the most grains each wall touched at once
+    for (int k = 0; k < 170; ++k) {
+      if (k == 100) a.walls()[2]->velocity = b.walls()[2]->velocity = Vec3::Zero();  // the piston stops 1 mm in
+      if (k == 160) a.walls()[1]->enabled = b.walls()[1]->enabled = false;
+      a.run(10);
+      b.run(10);
+      for (std::size_t wi = 0; wi < a.walls().size(); ++wi) {
+        ASSERT_EQ(a.walls()[wi]->force, b.walls()[wi]->force) << "threads " << threads << " wall " << wi << " step " << a.steps();
+        ASSERT_EQ(a.walls()[wi]->contacts, b.walls()[wi]->contacts) << "threads " << threads << " wall " << wi;
+        met[wi] = std::max(met[wi], a.walls()[wi]->contacts);
+      }
+    }
+    EXPECT_GT(met[2], 10u) << "the piston met too few grains";
+    EXPECT_GT(met[3], 2u) << "the pin met too few grains";
+    EXPECT_GT(std::as_const(a).neighbors().builds(), 1u) << "the walls set no grain moving";
+    const Particles& pa = std::as_const(a).particles();
+    const Particles& pb = std::as_const(b).particles();
+    ASSERT_EQ(pa.size(), pb.size());
+    for (std::size_t i = 0; i < pa.size(); ++i) {
+      ASSERT_EQ(pa.id[i], pb.id[i]);
+      ASSERT_EQ(pa.x[i], pb.x[i]) << "threads " << threads;
+      ASSERT_EQ(pa.v[i], pb.v[i]) << "threads " << threads;
+      ASSERT_EQ(pa.w[i], pb.w[i]) << "threads " << threads;
     }
   }
 }

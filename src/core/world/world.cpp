@@ -609,8 +609,75 @@ std::size_t World::pair_rows_batched(const HertzMindlinCoeffs& c, long lo, long 
   return touching;
 }
 
+bool World::update_wall_reach(const std::vector<WallPlaneScreen>& planes) {
+  WallReach& r = wall_reach_;
+  const std::size_t nw = walls_.size(), n = p_.size();
+  const std::vector<Vec3>& xb = nlist_.build_positions();
+  int screens = 0;
+  for (std::size_t k = 0; k < nw; ++k)
+    if (walls_[k]->enabled) {
+      if (!(planes[k].plane || planes[k].sphere)) return r.valid = false;
+      ++screens;
+    }
+  if (!settings_.wall_reach || screens > 8 || xb.size() != n || n == 0) return r.valid = false;
+  bool same = r.valid && r.builds == nlist_.builds() && r.n == n && r.gap == gap_ && r.walls.size() == nw;
+  for (std::size_t k = 0; k < nw && same; ++k) {
+    const WallPlaneScreen &a = r.screens[k], &b = planes[k];
+    same = r.walls[k] == walls_[k].get() && bool(r.enabled[k]) == walls_[k]->enabled && a.plane == b.plane &&
+           a.sphere == b.sphere;
+    if (!same || !walls_[k]->enabled) continue;
+    double travel = 0;  // how much nearer the wall can have come to any point since the set was made
+    if (b.plane) {
+      same = a.nx == b.nx && a.ny == b.ny && a.nz == b.nz;  // a turned plane: make the set again
+      travel = std::abs((b.px - a.px) * b.nx + (b.py - a.py) * b.ny + (b.pz - a.pz) * b.nz);
+    } else {
+      travel = std::sqrt((b.cx - a.cx) * (b.cx - a.cx) + (b.cy - a.cy) * (b.cy - a.cy) + (b.cz - a.cz) * (b.cz - a.cz)) +
+               std::abs(b.radius - a.radius);
+    }
+    same = same && travel <= r.allowance;
+  }
+  if (same) return true;
+  // Make the set. A particle lies within the rebuild distance of its build position while the list
+  // stands, plus at most one step's travel in the step whose drift passes it (max_step_travel).
+  double rmax = 0;
+  for (std::size_t i = 0; i < n; ++i) rmax = std::max(rmax, p_.radius[i]);
+  r.allowance = nlist_.skin();
+  const double margin = (std::sqrt(nlist_.rebuild_distance2()) + settings_.max_step_travel * rmax + r.allowance) *
+                            (1 + 1e-9) + 1e-12;
+  r.rows.clear();
+  for (std::size_t i = 0; i < n; ++i) {
+    bool near = !wall_hist_[i].empty();
+    const Vec3& x = xb[i];
+    const double rad = p_.radius[i];
+    for (std::size_t k = 0; k < nw && !near; ++k) {
+      if (!walls_[k]->enabled) continue;
+      const WallPlaneScreen& ps = planes[k];
+      if (ps.plane) {
+        const double d = (x.x() - ps.px) * ps.nx + (x.y() - ps.py) * ps.ny + (x.z() - ps.pz) * ps.nz;
+        near = d - rad < gap_ + margin && d >= -rad - margin;
+      } else {
+        const double dx = x.x() - ps.cx, dy = x.y() - ps.cy, dz = x.z() - ps.cz;
+        const double reach = ps.radius + rad + gap_ + margin;
+        near = dx * dx + dy * dy + dz * dz <= reach * reach;
+      }
+    }
+    if (near) r.rows.push_back(std::uint32_t(i));
+  }
+  r.builds = nlist_.builds();
+  r.n = n;
+  r.gap = gap_;
+  r.walls.resize(nw);
+  r.enabled.resize(nw);
+  for (std::size_t k = 0; k < nw; ++k) {
+    r.walls[k] = walls_[k].get();
+    r.enabled[k] = walls_[k]->enabled;
+  }
+  r.screens = planes;
+  return r.valid = true;
+}
+
 void World::wall_forces_range(long lo, long hi, int tid, const WallPlaneScreen* planes,
-                              const HertzMindlinCoeffs* fast) {
+                              const HertzMindlinCoeffs* fast, const std::vector<std::uint32_t>* reach) {
   const std::size_t nw = walls_.size();
   if (nw == 0) return;
   const ContactModel& cm = model_;
@@ -657,8 +724,21 @@ void World::wall_forces_range(long lo, long hi, int tid, const WallPlaneScreen* 
   // history carried to an adjacent feature (Wall::features_adjacent) is taken from each old
   // entry at most once; entries past the 64th are never carried over
   std::uint64_t carried = 0;
-  for (long li = lo; li < hi; ++li) {
-    const std::size_t i = std::size_t(li);
+  const std::uint32_t* row = nullptr;  // with reach: the rows of [lo, hi) in it, else every row
+  long count = hi - lo;
+  if (reach) {
+    row = std::lower_bound(reach->data(), reach->data() + reach->size(), std::uint32_t(lo));
+    count = std::lower_bound(row, reach->data() + reach->size(), std::uint32_t(hi)) - row;
+  }
+  // Each grain's history is its own heap block: fetch the one a few rows ahead, or every visit
+  // waits on a miss (the loop's largest cost on a bed, whose floor layer all holds history).
+  constexpr long kAhead = 8;
+  for (long q = 0; q < count; ++q) {
+    const std::size_t i = row ? std::size_t(row[q]) : std::size_t(lo + q);
+    if (q + kAhead < count) {
+      const auto& ahead = wall_hist_[row ? std::size_t(row[q + kAhead]) : std::size_t(lo + q + kAhead)];
+      if (!ahead.empty()) __builtin_prefetch(ahead.data());
+    }
     auto& hist = wall_hist_[i];
     if (screenable && hist.empty()) {  // nothing to carry or drop: skip it if no wall can reach it
       const Vec3& x = p_.x[i];
@@ -965,6 +1045,7 @@ void World::compute_forces(bool kick, bool fused) {
     }
     ps.follows = walls_[k]->history_follows();
   }
+  const std::vector<std::uint32_t>* reach = update_wall_reach(planes) ? &wall_reach_.rows : nullptr;
   const ContactModel& cm = model_;
   const bool fast = hertz_mindlin_fast_path(cm) && !need_k_lin_ && gap_ == 0 && !settings_.force_general_kernel;
   const int nmat = materials_.size();
@@ -1054,7 +1135,7 @@ void World::compute_forces(bool kick, bool fused) {
     };
     auto finish = [&](long a, long b) {  // walls, then the second half kick
       if (a >= b) return;
-      wall_forces_range(a, b, tid, planes.data(), fast ? fast_coeffs_.data() : nullptr);
+      wall_forces_range(a, b, tid, planes.data(), fast ? fast_coeffs_.data() : nullptr, reach);
       if (kick) kick_rows(a, b, predict, flagged, next_build, next_inner);
       if (fused_bodies) finish_bodies(a, b, true, predict, flagged, next_build, next_inner);
     };

@@ -45,6 +45,10 @@ struct WorldSettings {
   // integrated where the sweep reaches its member rows). Results are the same bits either way;
   // off only to measure or test it.
   bool fused_pass = true;
+  // The wall loop visits only the particles that can reach a wall before the next list build
+  // (World::WallReach), not every particle every step. The same bits either way; off only to
+  // measure or test it.
+  bool wall_reach = true;
   // Time the phases of each step (World::phase_times()). The fused pass interleaves drift,
   // forces and kick, so a profiled step takes the plain loops (the same bits, somewhat slower).
   bool profile_phases = false;
@@ -151,7 +155,10 @@ class World {
     int wall, feature;
     std::array<double, kMaxHistory> h;
   };
-  std::vector<std::vector<WallContactState>>& wall_history() { return touched(wall_hist_); }
+  std::vector<std::vector<WallContactState>>& wall_history() {
+    wall_reach_.valid = false;
+    return touched(wall_hist_);
+  }
   const std::vector<std::vector<WallContactState>>& wall_history() const { return wall_hist_; }
   void restore_clock(double time, std::uint64_t steps) {
     touched(time_) = time;
@@ -161,6 +168,7 @@ class World {
   // their contact history and drops the thread partition derived from the lists it replaces.
   void restore_neighbors(const NeighborList::State& s) {
     touched(nlist_).restore(s);
+    wall_reach_.valid = false;
     partition_builds_ = ~std::uint64_t(0);
   }
   // The threads' rows, [rows[t], rows[t+1]): balanced by the contact state at the last list
@@ -227,9 +235,31 @@ class World {
     double cx = 0, cy = 0, cz = 0, radius = 0;
     bool follows = false;  // Wall::history_follows(): carry history to adjacent features
   };
+  // The rows that may touch a wall before the next list build: every particle whose position at
+  // the build lies within reach of a wall's screen (plane or bounding sphere, as the walls stood
+  // when the set was made) by the list's rebuild distance, one step's largest travel and an
+  // allowance for the walls' own travel, plus every particle holding wall history. The others
+  // would be screened out one by one (wall_forces_range): skipping them as a set changes no bit.
+  // Made again at a list build, when a wall moves past the allowance, turns, appears, goes or is
+  // switched, and whenever wall history is set from outside.
+  struct WallReach {
+    std::vector<std::uint32_t> rows;  // ascending
+    bool valid = false;
+    std::uint64_t builds = 0;  // nlist_.builds() when made
+    std::size_t n = 0;
+    double gap = 0, allowance = 0;
+    std::vector<const Wall*> walls;
+    std::vector<char> enabled;
+    std::vector<WallPlaneScreen> screens;  // the walls' screens when made
+  };
+  // Whether every enabled wall has a screen (and at most eight do); then wall_reach_ is made
+  // valid for this evaluation and its rows are what wall_forces_range visits.
+  bool update_wall_reach(const std::vector<WallPlaneScreen>& planes);
   // fast: the Hertz-Mindlin coefficients per material pair when the fast path applies (the same
-  // law as the general kernel, written out), else null
-  void wall_forces_range(long lo, long hi, int tid, const WallPlaneScreen* planes, const HertzMindlinCoeffs* fast);
+  // law as the general kernel, written out), else null. reach: the rows to visit (ascending;
+  // null: all of [lo, hi)).
+  void wall_forces_range(long lo, long hi, int tid, const WallPlaneScreen* planes, const HertzMindlinCoeffs* fast,
+                         const std::vector<std::uint32_t>* reach);
   // Rows [lo, hi) of thread tid, whose own particles are [own_lo, own_hi): partners outside
   // those go to the thread's buffer.
   template <class Law>
@@ -256,6 +286,7 @@ class World {
   std::unique_ptr<BodyDynamics> bodies_;
   NeighborList nlist_;
   std::vector<std::vector<WallContactState>> wall_hist_;
+  WallReach wall_reach_;
   std::vector<double> k_self_;  // E_i d_i per particle (seed 001 eq. 3)
   // Velocities at the end of the step, predicted from the last accelerations: the dashpots see
   // v(t+dt) to O(dt^2) instead of the half-step velocity, which keeps restitution exact at
