@@ -842,7 +842,9 @@ void World::wall_forces_range(long lo, long hi, int tid, const WallPlaneScreen* 
       }
       if (touches) ++wc[wi_];
     }
-    if (!hist.empty() || !next.empty()) hist.swap(next);
+    // copied, not swapped: each grain keeps its own block, so blocks stay where they were made
+    // (in row order after a load or a sort) instead of wandering through the heap, one miss each
+    if (!hist.empty() || !next.empty()) hist.assign(next.begin(), next.end());
   }
 }
 
