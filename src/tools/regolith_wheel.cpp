@@ -409,10 +409,11 @@ int main(int argc, char** argv) {
       s.gravity = g;
       dem_dt = probe->world().dt();
       grains = probe->world().particles().size();
-      // Fit the drive into the bin: start at 1.5 reach, stop 1.5 reach before the end wall (a
+      // Fit the drive into the bin: from the start, stop 1.5 reach before the end wall (a
       // recycled bed has no end: its window follows the wheel).
-      const double reach = s.geometry.wheel_radius + (s.grousers.count > 0 ? s.grousers.height : 0.0);
-      const double room = probe->description().recycling.enabled ? 1e300 : probe->length() - 3.0 * reach;
+      const double room = probe->description().recycling.enabled
+                              ? 1e300
+                              : probe->length() - s.start_position() - 1.5 * s.reach();
       double vmax = 0;
       for (double sl : slips) vmax = std::max(vmax, carriage_speed_for_slip(sl, s.angular_velocity, s.geometry.wheel_radius));
       if (vmax * (s.drive_time + 0.5 * s.ramp_time) > room) {

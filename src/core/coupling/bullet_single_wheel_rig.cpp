@@ -127,8 +127,8 @@ SingleWheelRig::SingleWheelRig(WheelGround& ground, const RigSettings& s, const 
     : s_(s), surface_(initial_surface), floor_z_(floor_z) {
   s_.validate();
   const RigGeometry& g = s_.geometry;
-  const double reach = g.wheel_radius + (s_.grousers.count > 0 ? s_.grousers.height : 0.0);
-  const double x0 = s_.start_x > 0 ? s_.start_x : 1.5 * reach;
+  const double reach = s_.reach();
+  const double x0 = s_.start_position();
   const double surface0 = surface_under_wheel(surface_, Vec3(x0, 0, 0), Vec3::UnitY(), g.wheel_width);
   if (std::isnan(surface0))
     throw std::invalid_argument("single-wheel rig: start_x: " + num(x0) + " m is not over the bed's surface");

@@ -55,6 +55,10 @@ struct RigSettings {
   double sample_interval = 2e-3;   // s, one sample = means over this interval
   double floor_margin = 0.002;     // m: the rim below floor + margin fails the run
   void validate() const;
+  // m, the wheel's outer radius: its rim, or its grousers' tips
+  double reach() const { return geometry.wheel_radius + (grousers.count > 0 ? grousers.height : 0.0); }
+  // m, where the wheel centre starts along the bin: start_x, or 1.5 reach() when that is 0
+  double start_position() const { return start_x > 0 ? start_x : 1.5 * reach(); }
 };
 
 struct RigSample {

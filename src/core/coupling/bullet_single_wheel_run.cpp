@@ -225,8 +225,7 @@ SingleWheelRunResult run_single_wheel(const SingleWheelRunConfig& c, const Singl
     HeightMap surface = bed->initial_height_map();
     if (bed->description().recycling.enabled) {
       window = std::make_unique<BedWindow>(*bed);
-      const double reach = s.geometry.wheel_radius + (s.grousers.count > 0 ? s.grousers.height : 0.0);
-      const double x0 = s.start_x > 0 ? s.start_x : 1.5 * reach;
+      const double x0 = s.start_position();
       const double v = carriage_speed_for_slip(s.slip, s.angular_velocity, s.geometry.wheel_radius);
       surface = window->extended_surface(surface, x0 + std::abs(v) * (s.ramp_time + s.drive_time) + bed->length());
       r.recycled = true;
