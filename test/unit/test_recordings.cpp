@@ -110,6 +110,33 @@ TEST(Recordings, EveryShippedSetLoadsWithoutWarnings) {
   EXPECT_TRUE(std::filesystem::exists(kShipped + "/FORMAT.md"));
 }
 
+TEST(Recordings, ShippedWheelSetReadsLikeALaboratoryOne) {
+  // data/recordings/fjs1-wheel-dem: the DEM slip sweep at 1 g and 1/6 g as single_wheel recordings.
+  const RecordingSet s = load_recording_set(kShipped + "/fjs1-wheel-dem");
+  EXPECT_TRUE(s.warnings.empty()) << all_warnings(s);
+  ASSERT_EQ(s.recordings.size(), 12u);  // six slips at each gravity
+  int lunar = 0;
+  for (const Recording& r : s.recordings) {
+    EXPECT_EQ(r.test, RecordingTest::SingleWheel) << r.id;
+    // the load is the weight of the rig's 1.0 kg (wheel 0.5 + mount 0.5) at the run's gravity
+    EXPECT_NEAR(r.condition("normal_load_n"), 1.0 * r.condition("gravity_m_s2"), 1e-9) << r.id;
+    lunar += std::abs(r.condition("gravity_m_s2") - 1.62) < 1e-9;
+    // the steady sinkage is the mean of the series over the last half of the drive (the run's
+    // steady window): the series and the scalar agree
+    ASSERT_TRUE(r.series.has_value()) << r.id;
+    const auto& t = r.series->column("time_s");
+    const auto& z = r.series->column("sinkage_m");
+    ASSERT_GT(t.size(), 20u) << r.id;
+    const double t0 = t.front() - (t[1] - t[0]), mid = 0.5 * (t0 + t.back());
+    double sum = 0;
+    int n = 0;
+    for (std::size_t k = 0; k < t.size(); ++k)
+      if (t[k] > mid + 1e-9) sum += z[k], ++n;
+    EXPECT_NEAR(sum / n, r.measured_value("sinkage_m"), 0.05 * r.uncertainty_of("sinkage_m")) << r.id;
+  }
+  EXPECT_EQ(lunar, 6);
+}
+
 TEST(Recordings, ValidSetWithSeriesBagAndUnknownKeys) {
   const RecordingSet s = load_recording_set(kData + "/valid");
   EXPECT_EQ(s.material, "synthetic test regolith");

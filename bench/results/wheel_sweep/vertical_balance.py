@@ -5,7 +5,7 @@
 import csv, glob, os, yaml, sys
 # vertical balance over the steady window: W_set = F_dem + c * (-dz/dt) + m a  (damper c = 20 N s/m)
 c = 20.0
-for g in ("earth", "moon"):
+for g in sys.argv[1:] or ("earth", "moon", "moon_long"):
     for y in sorted(glob.glob(f"bench/results/wheel_sweep/{g}/slip_*.yaml")):
         r = yaml.safe_load(open(y))
         t0, t1 = r["window_s"]
