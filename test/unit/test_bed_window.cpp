@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "geometry/wall.hpp"
@@ -63,6 +64,35 @@ TEST(BedWindow, KeepsTheCountBoundedAndMovesItsWalls) {
   EXPECT_EQ(std::adjacent_find(ids.begin(), ids.end()), ids.end());
   // the bed did not blow up: no grain faster than one falling two grain diameters into a seam
   w.run(2000);
+  EXPECT_LT(w.max_speed(), std::sqrt(2 * 9.81 * 2 * bed->max_diameter()));
+}
+
+TEST(BedWindow, InsertedSlabsHoldTheTemplatesGrains) {
+  // The ground the window lays down must be as dense as the bed it continues: each shift inserts
+  // the template slab's grains, those of its rear face that overlap the old front face smaller,
+  // and they grow back to the template's radii. Counted against the template (an independent
+  // count: the grains of the prepared bed's front slab), at most a few per cent go missing.
+  std::unique_ptr<Bed> bed = Bed::prepare(micro_description());
+  World& w = bed->world();
+  BedWindow win(*bed, 0.009, 0.006);
+  const double rmin = 0.5 * 2.5e-3;  // the description's smallest grain
+  double x = 0.015;
+  const std::uint64_t per = std::uint64_t(2e-3 / w.dt());
+  for (int k = 0; k < 5; ++k) {
+    x += 0.009;
+    for (int c = 0; c < 60; ++c) {  // growth: 2 % of a radius per call
+      win.follow(x);
+      w.run(per);
+    }
+  }
+  EXPECT_GE(win.shifts(), 5u);
+  EXPECT_GT(win.shrunk(), 0u) << "no rear-face grain met the old front face";
+  EXPECT_EQ(win.growing(), 0u) << "grains still below their template's radius";
+  EXPECT_GE(double(win.inserted()), 0.97 * double(win.shifts() * win.template_grains()))
+      << win.inserted() << " inserted of " << win.shifts() << " x " << win.template_grains();
+  const Particles& p = std::as_const(w).particles();
+  for (std::size_t k = 0; k < p.size(); ++k) EXPECT_GE(p.radius[k], rmin * (1 - 1e-12)) << k;
+  w.run(1000);
   EXPECT_LT(w.max_speed(), std::sqrt(2 * 9.81 * 2 * bed->max_diameter()));
 }
 

@@ -5,6 +5,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <unordered_map>
 #include <utility>
 
 #include "geometry/wall.hpp"
@@ -64,6 +65,7 @@ BedWindow::BedWindow(Bed& bed, double slab, double behind) : bed_(bed) {
     }
   }
   if (tx_.empty()) throw std::invalid_argument("bed window: the front slab holds no whole grain");
+  tr_min_ = *std::min_element(tr_.begin(), tr_.end());
 }
 
 HeightMap BedWindow::extended_surface(const HeightMap& initial, double x_end) const {
@@ -84,9 +86,42 @@ HeightMap BedWindow::extended_surface(const HeightMap& initial, double x_end) co
   return m;
 }
 
+// The grains inserted smaller than their template grow back by kGrowth of their radius per call,
+// so the overlaps they make with their neighbours rise by tens of micrometres at a time and the
+// packing relaxes around them.
+constexpr double kGrowth = 0.02;
+// A template grain whose rear-face clearance is below this fraction of its radius, or below half
+// the template's smallest radius, is left out: its centre sits in a grain already there. (The
+// second bound keeps the inserted grains' critical time step above twice the bed's time step,
+// which is a fifth of the smallest prepared grain's.)
+constexpr double kMinShrink = 0.35;
+
+void BedWindow::grow() {
+  if (growing_.empty()) return;
+  World& w = bed_.world();
+  Particles& q = w.particles();
+  std::unordered_map<std::uint64_t, std::size_t> at;
+  for (std::size_t i = 0; i < q.size(); ++i) at[q.id[i]] = i;
+  std::vector<Growing> still;
+  for (const Growing& g : growing_) {
+    const auto it = at.find(g.id);
+    if (it == at.end()) continue;  // removed at the rear before it was grown
+    const std::size_t i = it->second;
+    const double r = std::min(g.radius, q.radius[i] + kGrowth * g.radius);
+    const double m = w.materials().material(q.material[i]).density * 4.0 / 3.0 * kPi * r * r * r;
+    q.radius[i] = r;
+    q.mass[i] = m;
+    q.inertia[i] = 0.4 * m * r * r;
+    if (r < g.radius) still.push_back(g);
+  }
+  growing_.swap(still);
+  w.initialise();  // the lists and per-particle stiffness for the new radii
+}
+
 int BedWindow::follow(double x) {
   int moved = 0;
   World& w = bed_.world();
+  grow();
   while (x - x_min_ > behind_ + slab_) {
     const Particles& p = std::as_const(w).particles();
     const double cut = x_min_ + slab_;
@@ -95,29 +130,33 @@ int BedWindow::follow(double x) {
     removed_ += w.remove_particles_if_not([&](std::size_t k) { return p.x[k].x() - p.radius[k] >= cut; });
     translate(bed_wall(w, bed_.bed_walls(), "wall_x_min"), Vec3(slab_, 0, 0), w.dt());
     translate(bed_wall(w, bed_.bed_walls(), "wall_x_max"), Vec3(slab_, 0, 0), w.dt());
-    // The template's rear face straddles x_max: its grains that would overlap a grain already
-    // there (the old front slab lay against the wall) are left out.
+    // The template's rear face straddles x_max: a grain of it that would overlap a grain already
+    // there (the old front slab lay against the wall) goes in at the radius that just clears its
+    // neighbours and grows back to its own over the next calls (grow()); leaving such grains out
+    // made each seam a loose layer (a solid fraction of 0.45 against 0.55 in the half slab behind
+    // it), the ground ahead of a wheel some 13 % looser than the bed it continues.
     std::vector<std::size_t> near;
     const double reach = x_max_ - 2 * bed_.max_diameter();
     for (std::size_t k = 0; k < p.size(); ++k)
       if (p.x[k].x() > reach) near.push_back(k);
-    std::vector<std::size_t> keep;
+    std::vector<std::pair<std::size_t, double>> keep;  // template grain, radius to insert it at
     for (std::size_t k = 0; k < tx_.size(); ++k) {
       const Vec3 c = tx_[k] + Vec3(x_max_, 0, 0);
-      bool clear = true;
+      double clearance = tr_[k];
       if (c.x() - tr_[k] < x_max_)
-        for (std::size_t j : near)
-          if ((p.x[j] - c).squaredNorm() < (p.radius[j] + tr_[k]) * (p.radius[j] + tr_[k])) {
-            clear = false;
-            break;
-          }
-      if (clear) keep.push_back(k);
+        for (std::size_t j : near) clearance = std::min(clearance, (p.x[j] - c).norm() - p.radius[j]);
+      if (clearance >= std::max(kMinShrink * tr_[k], 0.5 * tr_min_)) keep.emplace_back(k, clearance < tr_[k] ? clearance * (1 - 1e-9) : tr_[k]);
     }
-    for (std::size_t k : keep) {
-      const int i = w.add_sphere(tx_[k] + Vec3(x_max_, 0, 0), tr_[k], bed_.grain_material(), tv_[k]);
+    for (const auto& [k, r] : keep) {
+      const int i = w.add_sphere(tx_[k] + Vec3(x_max_, 0, 0), r, bed_.grain_material(), tv_[k]);
       Particles& q = w.particles();
       q.w[std::size_t(i)] = tw_[k];
-      q.id[std::size_t(i)] = next_id_++;
+      q.id[std::size_t(i)] = next_id_;
+      if (r < tr_[k]) {
+        growing_.push_back(Growing{next_id_, tr_[k]});
+        ++shrunk_;
+      }
+      ++next_id_;
     }
     inserted_ += keep.size();
     x_min_ += slab_;

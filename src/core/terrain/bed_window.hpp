@@ -9,17 +9,21 @@
 //   2. both end walls (wall_x_min, wall_x_max) move forward by the slab;
 //   3. the template slab is inserted in the new space at the front, [x_max, x_max + slab): a copy
 //      of the bed's own front slab as it was when the window was made (the grains whose centre
-//      lies in [length - slab, length), with their velocities), translated; those of its rear
+//      lies in [length - slab, length), with their velocities), translated; a grain of its rear
 //      face that would overlap a grain already there (the old front slab lay against the wall)
-//      are left out. Make the window right after Bed::prepare, load or reset.
+//      goes in at the radius that just clears them, if that is at least 0.35 of its own and half
+//      the template's smallest, and grows back to its own by 2 % per call of follow(); one that
+//      would need less is left out.
+//      Make the window right after Bed::prepare, load or reset.
 // What this changes physically: the ground behind the rear wall is gone, so the rut and whatever
 // it would still push back are cut off `behind` metres behind the body (keep it longer than the
 // disturbed zone behind a wheel, a few wheel radii); the front wall is `length - behind` ahead and
 // new ground appears there, never in front of the body's own disturbance as long as that is
 // shorter than the distance to the front wall; the inserted slab repeats one piece of the
 // prepared bed (its packing and surface) rather than a fresh pluviation, and where it meets the
-// grains before it (a wall-flat face against a straddling one, overlapping grains left out) is a
-// thin looser seam, which settles under gravity. Grains touching the moved end walls see a wall jump by one slab: the
+// grains before it (a wall-flat face against a straddling one) its rear-face grains are grown in
+// place, pushing their neighbours as they grow: a seam whose packing is a relaxed, not a
+// prepared, one. Grains touching the moved end walls see a wall jump by one slab: the
 // rear one leaves with its grains, the front one moves away from grains that then lean on the
 // inserted slab. The world's time step and grains' material do not change.
 #include <cstddef>
@@ -56,6 +60,10 @@ class BedWindow {
   std::size_t shifts() const { return shifts_; }
   std::size_t removed() const { return removed_; }    // grains removed from behind so far
   std::size_t inserted() const { return inserted_; }  // grains inserted ahead so far
+  // of those, the rear-face grains inserted smaller than their template (clearing the grains
+  // already there) that grow back to it over the next calls to follow()
+  std::size_t shrunk() const { return shrunk_; }
+  std::size_t growing() const { return growing_.size(); }  // still smaller than their template
   std::size_t template_grains() const { return tx_.size(); }
 
  private:
@@ -64,9 +72,16 @@ class BedWindow {
   double x_front0_ = 0;         // the bin's front wall as the window was made
   std::vector<Vec3> tx_;        // template positions, x relative to the slab's rear face
   std::vector<double> tr_;      // template radii
+  double tr_min_ = 0;           // the smallest of them
   std::vector<Vec3> tv_, tw_;   // template velocities and spins (as prepared: near rest)
   std::uint64_t next_id_ = 0;   // grains inserted get new, unique ids (contact history keys)
-  std::size_t shifts_ = 0, removed_ = 0, inserted_ = 0;
+  std::size_t shifts_ = 0, removed_ = 0, inserted_ = 0, shrunk_ = 0;
+  struct Growing {
+    std::uint64_t id;  // Particles::id
+    double radius;     // the template's radius it grows back to
+  };
+  std::vector<Growing> growing_;
+  void grow();  // one growth step of the grains inserted smaller
 };
 
 }  // namespace regolith

@@ -1059,14 +1059,20 @@ void World::compute_forces(bool kick, bool fused) {
   const GenericLaw generic{&cm, p_.material.data(), k_self_.data(), need_k_lin_, dt_, gap_};
   // The batched pair loop takes one coefficient set: the grains' common material, if they have one
   // (a wall's material does not count: walls have their own loop).
+  // A fused pass follows a step that nothing touched since (no particle, material or list
+  // accessor was called: World::touched), so the last evaluation's answer still holds.
   int grain_mat = nmat == 1 ? 0 : -1;
-  if (fast && nmat > 1 && n > 0) {
+  if (fused && fast && nmat > 1 && grain_mat_n_ == n) {
+    grain_mat = grain_mat_;
+  } else if (fast && nmat > 1 && n > 0) {
     const int* mat = p_.material.data();
     const int m0 = mat[0];
     bool same = true;
     for (std::size_t i = 1; i < std::size_t(n) && same; ++i) same = mat[i] == m0;
     if (same) grain_mat = m0;
   }
+  grain_mat_ = grain_mat;
+  grain_mat_n_ = n;
   const bool one_mat = grain_mat >= 0;
   const int lt = cm.layout().tangential, lr = cm.layout().rolling;
   const bool rolling = cm.rolling != RollingModel::None;

@@ -287,6 +287,8 @@ class World {
   NeighborList nlist_;
   std::vector<std::vector<WallContactState>> wall_hist_;
   WallReach wall_reach_;
+  int grain_mat_ = -1;    // the grains' common material at the last evaluation (-1: several)
+  long grain_mat_n_ = -1;  // the particle count it was found for
   std::vector<double> k_self_;  // E_i d_i per particle (seed 001 eq. 3)
   // Velocities at the end of the step, predicted from the last accelerations: the dashpots see
   // v(t+dt) to O(dt^2) instead of the half-step velocity, which keeps restitution exact at
