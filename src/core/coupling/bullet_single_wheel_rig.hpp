@@ -106,6 +106,11 @@ class SingleWheelRig {
   RigSteady run_to_steady_state(const RigProgressFn& progress = {});
   RigSteady steady() const;  // of the samples so far
 
+  // The undisturbed surface sinkage is measured against from the next sample on (a recycled
+  // bed's window surveys the ground it lays down: BedWindow::survey).
+  void set_surface(const HeightMap& m) { surface_ = m; }
+  const HeightMap& surface() const { return surface_; }
+
   // Commands for interactive use (a node): they take effect at the next period.
   void set_slip(double slip);
   void set_angular_velocity(double omega);

@@ -220,7 +220,8 @@ SingleWheelRunResult run_single_wheel(const SingleWheelRunConfig& c, const Singl
     DrivenBodies bodies(bed->world());
     DrivenBodiesGround ground(bodies, bed->wall_material());
     // A long drive on a recycled bed: the window follows the wheel, and sinkage is measured
-    // against the surface the window lays down (the template slab's, repeated).
+    // against the surface the window lays down: the template slab's, repeated, until the window
+    // has surveyed the settled ground (BedWindow::survey) ahead of the wheel.
     std::unique_ptr<BedWindow> window;
     HeightMap surface = bed->initial_height_map();
     if (bed->description().recycling.enabled) {
@@ -257,6 +258,7 @@ SingleWheelRunResult run_single_wheel(const SingleWheelRunConfig& c, const Singl
     while (rig.advance_sample()) {
       if (window) {
         window->follow(rig.samples().back().x);
+        if (window->survey(surface)) rig.set_surface(surface);
         r.max_grains = std::max(r.max_grains, bed->world().particles().size());
       }
       on_sample(rig.samples().back(), rig.cosim().time() / rig.total_time());

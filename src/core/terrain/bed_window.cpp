@@ -118,6 +118,20 @@ void BedWindow::grow() {
   w.initialise();  // the lists and per-particle stiffness for the new radii
 }
 
+bool BedWindow::survey(HeightMap& m) {
+  if (shifts_ == 0 || !growing_.empty() || m.nx <= 0 || m.resolution <= 0) return false;
+  const double h = m.resolution;
+  const int i0 = std::max(0, int(std::ceil((std::max(surveyed_to_, x_front0_) - m.x0) / h - 1e-9)));
+  const int i1 = std::min(m.nx, int(std::floor((x_max_ - 0.5 * slab_ - m.x0) / h + 1e-9)));
+  if (i1 <= i0) return false;
+  const HeightMap laid = surface_height_map(std::as_const(bed_.world()).particles(), m.x0 + i0 * h, m.y0, i1 - i0,
+                                            m.ny, h);
+  for (int j = 0; j < m.ny; ++j)
+    for (int i = i0; i < i1; ++i) m.z[std::size_t(j) * m.nx + i] = laid.at(i - i0, j);
+  surveyed_to_ = m.x0 + i1 * h;
+  return true;
+}
+
 int BedWindow::follow(double x) {
   int moved = 0;
   World& w = bed_.world();

@@ -53,6 +53,13 @@ class BedWindow {
   // against on a long drive.
   HeightMap extended_surface(const HeightMap& initial, double x_end) const;
 
+  // Once the grains inserted smaller have grown back, measures the laid-down ground in `m` (the
+  // extended_surface map a driver measures sinkage against): the cells from where it last
+  // measured up to half a slab behind the front wall (the front face changes when the next slab
+  // arrives) get the surface of the grains there, which have settled below the template's.
+  // Returns whether it changed m. Call it after follow(), with the followed body behind the cells.
+  bool survey(HeightMap& m);
+
   double x_min() const { return x_min_; }  // rear wall, m
   double x_max() const { return x_max_; }  // front wall, m
   double slab() const { return slab_; }
@@ -81,6 +88,7 @@ class BedWindow {
     double radius;     // the template's radius it grows back to
   };
   std::vector<Growing> growing_;
+  double surveyed_to_ = 0;  // m: survey() has measured the laid-down cells before this x
   void grow();  // one growth step of the grains inserted smaller
 };
 
