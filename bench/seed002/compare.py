@@ -25,9 +25,11 @@ def pct(ours, ref):
     return f"{100 * (ours / ref - 1):+.0f} %"
 
 
-def main(out):
-    t2 = rows(os.path.join(out, "table2"))
-    print("## Table 2: peak and residual deviatoric stress, axial strain at peak\n")
+def table2(path, title):
+    t2 = rows(path)
+    if not t2:
+        return t2
+    print(f"## {title}\n")
     print("| confining (kPa) | peak q: paper sim / exp / ours (kPa) | strain at peak: paper sim / exp / ours (%) "
           "| residual q: paper sim / exp / ours (kPa) | porosity reached | bonds made, broken |")
     print("|---|---|---|---|---|---|")
@@ -38,12 +40,21 @@ def main(out):
             float(r["residual_deviatoric_stress_pa"]) / 1e3
         print(f"| {s3:g} | {ps:g} / {pe:g} / **{q:.1f}** ({pct(q, ps)}) | {es:g} / {ee:g} / **{e:.2f}** "
               f"| {rs:g} / {re_:g} / **{res:.1f}** | {float(r['porosity']):.3f} | {r['bonds_created']}, {r['bonds_broken']} |")
-    m = os.path.join(out, "table2", "mohr.csv")
+    m = os.path.join(path, "mohr.csv")
     if os.path.exists(m):
         for r in csv.DictReader(open(m)):
             print(f"\nMohr-Coulomb fit of our peaks ({r['group']}): c = {float(r['c_pa']) / 1e3:.1f} kPa, "
                   f"phi = {float(r['phi_deg']):.1f} deg (R^2 {float(r['r_squared']):.3f}); {PAPER_MOHR}.")
-    print("\n## Table 3 at 25 kPa: friction and porosity\n")
+    print()
+    return t2
+
+
+def main(out):
+    t2 = table2(os.path.join(out, "table2"),
+                "Table 2: peak and residual deviatoric stress, axial strain at peak (bond stiffness 1e8 Pa/m)")
+    table2(os.path.join(out, "table2_bond_matched"),
+           "Table 2 again, the bond as stiff as the contact (bond stiffness = k_n / bond area)")
+    print("## Table 3 at 25 kPa: friction and porosity (bond stiffness 1e8 Pa/m)\n")
     print("| sample | peak q: paper / ours (kPa) | strain at peak: paper / ours (%) | residual q: paper / ours (kPa) "
           "| porosity reached |")
     print("|---|---|---|---|---|")
