@@ -2,7 +2,9 @@
 """Seed 002's Tables 2 and 3 beside this engine's runs of the paper's model (bench/seed002/run.sh
 OUT): reads OUT/table2, OUT/table3_friction and OUT/table3_loose (summary.csv, mohr.csv of
 regolith_triaxial) and prints Markdown tables."""
-import csv, os, sys
+import csv, glob, os, sys
+
+import yaml
 
 # Seed 002, Table 2: confining stress (kPa) -> (peak q sim, exp; strain at peak % sim, exp;
 # residual q sim, exp), kPa and %.
@@ -17,8 +19,26 @@ PAPER_MOHR = "c = 3.1 kPa, phi = 51.55 deg (the paper's fit of the experiments)"
 
 
 def rows(path):
+    """The batch's summary.csv; without one (a batch stopped before its end), the runs that
+    finished, from their result.yaml, in the summary's columns."""
     p = os.path.join(path, "summary.csv")
-    return list(csv.DictReader(open(p))) if os.path.exists(p) else []
+    if os.path.exists(p):
+        return list(csv.DictReader(open(p)))
+    out = []
+    for y in sorted(glob.glob(os.path.join(path, "run_*", "result.yaml"))):
+        r = yaml.safe_load(open(y))
+        if not r.get("ok"):
+            continue
+        d = os.path.basename(os.path.dirname(y))  # run_K_s3_S[_NAME_VALUE]
+        parts = d.split("_")
+        label = f"{'_'.join(parts[4:-1])}={parts[-1]}" if len(parts) > 4 else ""
+        out.append({"label": label, "confining_stress_pa": r["confining_stress"],
+                    "peak_deviatoric_stress_pa": r["peak_deviatoric_stress"],
+                    "axial_strain_at_peak": r["axial_strain_at_peak"],
+                    "residual_deviatoric_stress_pa": r["residual_deviatoric_stress"],
+                    "porosity": r["porosity_consolidated"], "bonds_created": r["bonds_created"],
+                    "bonds_broken": r["bonds_broken"]})
+    return out
 
 
 def pct(ours, ref):
@@ -54,6 +74,8 @@ def main(out):
                 "Table 2: peak and residual deviatoric stress, axial strain at peak (bond stiffness 1e8 Pa/m)")
     table2(os.path.join(out, "table2_bond_matched"),
            "Table 2 again, the bond as stiff as the contact (bond stiffness = k_n / bond area)")
+    table2(os.path.join(out, "table2_bond_friction"),
+           "Table 2 again, the bond's shear strength growing with compression (phi-bar = 51.55 deg)")
     print("## Table 3 at 25 kPa: friction and porosity (bond stiffness 1e8 Pa/m)\n")
     print("| sample | peak q: paper / ours (kPa) | strain at peak: paper / ours (%) | residual q: paper / ours (kPa) "
           "| porosity reached |")
