@@ -649,18 +649,8 @@ bool World::update_wall_reach(const std::vector<WallPlaneScreen>& planes) {
     bool near = !wall_hist_[i].empty();
     const Vec3& x = xb[i];
     const double rad = p_.radius[i];
-    for (std::size_t k = 0; k < nw && !near; ++k) {
-      if (!walls_[k]->enabled) continue;
-      const WallPlaneScreen& ps = planes[k];
-      if (ps.plane) {
-        const double d = (x.x() - ps.px) * ps.nx + (x.y() - ps.py) * ps.ny + (x.z() - ps.pz) * ps.nz;
-        near = d - rad < gap_ + margin && d >= -rad - margin;
-      } else {
-        const double dx = x.x() - ps.cx, dy = x.y() - ps.cy, dz = x.z() - ps.cz;
-        const double reach = ps.radius + rad + gap_ + margin;
-        near = dx * dx + dy * dy + dz * dz <= reach * reach;
-      }
-    }
+    for (std::size_t k = 0; k < nw && !near; ++k)
+      near = walls_[k]->enabled && planes[k].reaches(x, rad, gap_, margin);
     if (near) r.rows.push_back(std::uint32_t(i));
   }
   r.builds = nlist_.builds();
@@ -695,22 +685,11 @@ void World::wall_forces_range(long lo, long hi, int tid, const WallPlaneScreen* 
   Vec3* wf = wall_f_.data() + std::size_t(tid) * nw;
   Vec3* wt = wall_t_.data() + std::size_t(tid) * nw;
   std::size_t* wc = wall_c_.data() + std::size_t(tid) * nw;
-  // PlaneWall::find_contacts' own test, inline: most particles are far from every plane
-  auto beyond = [&](const WallPlaneScreen& ps, const Vec3& x, double r) {
-    const double d = (x.x() - ps.px) * ps.nx + (x.y() - ps.py) * ps.ny + (x.z() - ps.pz) * ps.nz;
-    return d - r >= gap_ || d < -r;
-  };
-  // Outside a bounded wall's sphere by more than the reach: find_contacts could find nothing
-  // (every contact point lies on the surface, within the radius plus the reach of the centre),
-  // so skipping it changes no bit.
-  auto outside = [&](const WallPlaneScreen& ps, const Vec3& x, double r) {
-    const double dx = x.x() - ps.cx, dy = x.y() - ps.cy, dz = x.z() - ps.cz;
-    const double reach = ps.radius + r + gap_;
-    return dx * dx + dy * dy + dz * dz > reach * reach * (1 + 1e-12);
-  };
-  auto screened_out = [&](const WallPlaneScreen& ps, const Vec3& x, double r) {
-    return ps.plane ? beyond(ps, x, r) : ps.sphere && outside(ps, x, r);
-  };
+  // A plane's screen is PlaneWall::find_contacts' own test, inline (most particles are far from
+  // every plane); outside a bounded wall's sphere by more than the reach, find_contacts could find
+  // nothing (every contact point lies on the surface, within the radius plus the reach of the
+  // centre): skipping either changes no bit.
+  auto screened_out = [&](const WallPlaneScreen& ps, const Vec3& x, double r) { return !ps.reaches(x, r, gap_); };
   // The enabled walls, when all are planes or bounded, screened together (else every particle
   // goes through).
   WallPlaneScreen scr[8];

@@ -234,6 +234,20 @@ class World {
     bool sphere = false;
     double cx = 0, cy = 0, cz = 0, radius = 0;
     bool follows = false;  // Wall::history_follows(): carry history to adjacent features
+    // Whether the sphere (x, r) can touch the wall within `gap` after either has moved up to
+    // `margin` nearer: false only for a plane it lies beyond or behind, or a bounded wall's
+    // sphere it lies outside (with margin 0, exactly what the wall's own contact search finds
+    // nothing for); true for a wall with neither screen.
+    bool reaches(const Vec3& x, double r, double gap, double margin = 0) const {
+      if (plane) {
+        const double d = (x.x() - px) * nx + (x.y() - py) * ny + (x.z() - pz) * nz;
+        return d - r < gap + margin && d >= -r - margin;
+      }
+      if (!sphere) return true;
+      const double dx = x.x() - cx, dy = x.y() - cy, dz = x.z() - cz;
+      const double reach = radius + r + gap + margin;
+      return dx * dx + dy * dy + dz * dz <= reach * reach * (1 + 1e-12);
+    }
   };
   // The rows that may touch a wall before the next list build: every particle whose position at
   // the build lies within reach of a wall's screen (plane or bounding sphere, as the walls stood
