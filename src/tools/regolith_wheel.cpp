@@ -140,11 +140,7 @@ void write_run_files(const std::string& out, const std::string& bed_path, const 
   e << YAML::Key << "failure" << YAML::Value << st.failure;
   e << YAML::Key << "bed" << YAML::Value << bed_path;
   e << YAML::Key << "grains" << YAML::Value << r.grains;
-  if (r.recycled)  // the window that followed the wheel (terrain/bed_window.hpp)
-    e << YAML::Key << "recycling" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "shifts"
-      << YAML::Value << r.window_shifts << YAML::Key << "removed" << YAML::Value << r.window_removed << YAML::Key
-      << "inserted" << YAML::Value << r.window_inserted << YAML::Key << "max_grains" << YAML::Value << r.max_grains
-      << YAML::EndMap;
+  emit_recycling(e, r);  // the window that followed the wheel (terrain/bed_window.hpp)
   e << YAML::Key << "gravity_m_s2" << YAML::Value << r.gravity;
   e << YAML::Key << "set_slip" << YAML::Value << r.set_slip;
   e << YAML::Key << "normal_load_set_n" << YAML::Value << r.normal_load_set;

@@ -290,6 +290,14 @@ SingleWheelRunResult run_single_wheel(const SingleWheelRunConfig& c, const Singl
 
 // ---------------------------------------------------------------- result file
 
+void emit_recycling(YAML::Emitter& e, const SingleWheelRunResult& r) {
+  if (!r.recycled) return;
+  e << YAML::Key << "recycling" << YAML::Value << YAML::BeginMap << YAML::Key << "shifts" << YAML::Value
+    << r.window_shifts << YAML::Key << "removed" << YAML::Value << r.window_removed << YAML::Key << "inserted"
+    << YAML::Value << r.window_inserted << YAML::Key << "max_grains" << YAML::Value << r.max_grains
+    << YAML::EndMap;
+}
+
 std::string single_wheel_result_yaml(const SingleWheelRunResult& r) {
   YAML::Emitter e;
   e << YAML::Comment("A single-wheel rig run (regolith_wheel); steady = means and std over the steady window's samples");
@@ -300,12 +308,7 @@ std::string single_wheel_result_yaml(const SingleWheelRunResult& r) {
   e << YAML::Key << "bed" << YAML::Value << r.bed;
   e << YAML::Key << "tag" << YAML::Value << r.tag;
   e << YAML::Key << "grains" << YAML::Value << r.grains;
-  if (r.recycled) {
-    e << YAML::Key << "recycling" << YAML::Value << YAML::BeginMap << YAML::Key << "shifts" << YAML::Value
-      << r.window_shifts << YAML::Key << "removed" << YAML::Value << r.window_removed << YAML::Key << "inserted"
-      << YAML::Value << r.window_inserted << YAML::Key << "max_grains" << YAML::Value << r.max_grains
-      << YAML::EndMap;
-  }
+  emit_recycling(e, r);
   e << YAML::Key << "gravity_m_s2" << YAML::Value << t(r.gravity);
   e << YAML::Key << "set_slip" << YAML::Value << t(r.set_slip);
   e << YAML::Key << "normal_load_set_n" << YAML::Value << t(r.normal_load_set);

@@ -97,6 +97,9 @@ SingleWheelRunResult run_single_wheel(const SingleWheelRunConfig& c, const Singl
 // Written atomically (io/atomic_file); std::runtime_error naming the file.
 void write_single_wheel_result_yaml(const SingleWheelRunResult& r, const std::string& path);
 std::string single_wheel_result_yaml(const SingleWheelRunResult& r);
+// The `recycling` key (slabs moved, grains removed, inserted, most held) into a map being
+// emitted, when the run's bed was recycled; nothing otherwise.
+void emit_recycling(YAML::Emitter& e, const SingleWheelRunResult& r);
 // Throws std::runtime_error naming the file unless it is a complete single-wheel result.
 SingleWheelRunResult read_single_wheel_result_yaml(const std::string& path);
 
