@@ -6,7 +6,8 @@
 #
 #   bench/recycling_bench.sh OUT [SEEDS]      (default SEEDS "1 2 3"; two runs at a time, 1 thread each)
 #
-# Environment: BIN (default build/devel/lib/regolith), LANES (default 2), DRIVE (s of drive, default 3.5).
+# Environment: BIN (default build/devel/lib/regolith), LANES (default 2), DRIVE (s of drive, default 3.5),
+# KINDS (default "plain window": which beds to run).
 set -euo pipefail
 out=${1:?usage: recycling_bench.sh OUT [SEEDS]}
 seeds=${2:-"1 2 3"}
@@ -36,7 +37,7 @@ job() {  # SEED KIND
 }
 echo "# recycling_bench.sh $out \"$seeds\"; $(date -u +%FT%TZ); commit $(git -C "$root" rev-parse --short HEAD)" > "$out/run.txt"
 for s in $seeds; do
-  for kind in plain window; do
+  for kind in ${KINDS:-plain window}; do
     while [ "$(jobs -rp | wc -l)" -ge "$lanes" ]; do sleep 5; done
     job "$s" "$kind" &
   done

@@ -50,5 +50,5 @@ int main(int argc, char** argv) {
   }
   for (int c = 0; c < 60; ++c) { win.follow(x); w.run(per); }
   profile("after");
-  std::printf("removed %zu inserted %zu shifts %zu template %zu shrunk %zu growing %zu max speed %g\n", win.removed(), win.inserted(), win.shifts(), win.template_grains(), win.shrunk(), win.growing(), w.max_speed());
+  std::printf("removed %zu inserted %zu shifts %zu template %zu shrunk %zu relocated %zu growing %zu max speed %g\n", win.removed(), win.inserted(), win.shifts(), win.template_grains(), win.shrunk(), win.relocated(), win.growing(), w.max_speed());
 }

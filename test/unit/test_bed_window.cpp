@@ -1,6 +1,7 @@
 // The recycling window of long drives (terrain/bed_window.hpp): it keeps the particle count
 // bounded, moves the end walls with it, keeps ids unique and does not blow the bed up; the
-// surface it lays down repeats the template slab's. (A wheel driven through a recycled bed:
+// ground it lays down is as dense as the prepared bed's interior and its surface repeats the
+// template slab's. (A wheel driven through a recycled bed:
 // test_bullet_recycled_bed.)
 #include <gtest/gtest.h>
 
@@ -21,6 +22,15 @@ using namespace regolith;
 using regolith::bed_test::micro_description;
 
 namespace {
+
+// Grain volume per bin volume in [x0, x1) x the bin's width x [0, z1), counting the grains by
+// centre (the same rule for the two regions compared).
+double solid_fraction(const Particles& p, double x0, double x1, double width, double z1) {
+  double v = 0;
+  for (std::size_t k = 0; k < p.size(); ++k)
+    if (p.x[k].x() >= x0 && p.x[k].x() < x1 && p.x[k].z() < z1) v += 4.0 / 3.0 * M_PI * std::pow(p.radius[k], 3);
+  return v / ((x1 - x0) * width * z1);
+}
 
 double plane_x(const World& w, const char* name) {
   for (const auto& wall : w.walls())
@@ -74,6 +84,8 @@ TEST(BedWindow, InsertedSlabsHoldTheTemplatesGrains) {
   // count: the grains of the prepared bed's front slab), at most a few per cent go missing.
   std::unique_ptr<Bed> bed = Bed::prepare(micro_description());
   World& w = bed->world();
+  const double d = bed->max_diameter(), width = bed->description().width, z1 = 0.7 * bed->description().depth;
+  const double interior = solid_fraction(w.particles(), 1.5 * d, bed->length() - 1.5 * d, width, z1);
   BedWindow win(*bed, 0.009, 0.006);
   const double rmin = 0.5 * 2.5e-3;  // the description's smallest grain
   double x = 0.015;
@@ -93,12 +105,47 @@ TEST(BedWindow, InsertedSlabsHoldTheTemplatesGrains) {
   const Particles& p = std::as_const(w).particles();
   for (std::size_t k = 0; k < p.size(); ++k) EXPECT_GE(p.radius[k], rmin * (1 - 1e-12)) << k;
   w.run(1000);
+  // as dense as the prepared bed's interior (an independent measure: the same count on the bed
+  // before the window was made), over as long a stretch of laid-down ground clear of the walls
+  const double laid = solid_fraction(p, std::max(bed->length(), win.x_min() + 1.5 * d), win.front() - 1.5 * d, width, z1);
+  std::printf("solid fraction below %.1f mm: prepared interior %.4f, laid down %.4f\n", 1e3 * z1, interior, laid);
+  EXPECT_NEAR(laid, interior, 0.03 * interior);
   EXPECT_LT(w.max_speed(), std::sqrt(2 * 9.81 * 2 * bed->max_diameter()));
 }
 
 TEST(BedWindow, RefusesASlabAsLongAsTheBin) {
   std::unique_ptr<Bed> bed = Bed::prepare(micro_description());
   EXPECT_THROW(BedWindow(*bed, 0.02, 0.005), std::invalid_argument);
+}
+
+TEST(BedWindow, RefusesABinWithNoInteriorSlab) {
+  // 7 mm is below half a 15 mm bin, but no 7 mm cut lies a grain diameter and a half clear of
+  // both end walls (grains up to 3.5 mm: 7 + 10.5 > 15 mm)
+  BedDescription d = micro_description();
+  d.length = 0.015;
+  std::unique_ptr<Bed> bed = Bed::prepare(d);
+  ASSERT_LE(bed->max_diameter(), 3.5e-3 + 1e-12);
+  ASSERT_GT(0.007 + 3 * bed->max_diameter(), 0.015);
+  try {
+    BedWindow win(*bed, 0.007, 0.004);
+    ADD_FAILURE() << "a window with no interior template slab was made";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("too short for an interior slab"), std::string::npos) << e.what();
+  }
+}
+
+TEST(BedWindow, TakesTheTemplateFromTheInterior) {
+  std::unique_ptr<Bed> bed = Bed::prepare(micro_description());
+  BedWindow win(*bed, 0.009, 0.006);
+  const double d = bed->max_diameter();
+  EXPECT_GE(win.template_from(), 1.5 * d - 1e-12);
+  EXPECT_LE(win.template_from() + win.slab(), bed->length() - 1.5 * d + 1e-12);
+  // after a shift the front wall clears the template's front face, which is a cut: its grains
+  // reach past it
+  ASSERT_EQ(win.follow(0.016), 1);
+  EXPECT_NEAR(win.front(), bed->length() + 0.009, 1e-12);
+  EXPECT_GE(win.x_max(), win.front());
+  EXPECT_LT(win.x_max() - win.front(), bed->max_diameter());
 }
 
 TEST(BedWindow, ExtendedSurfaceRepeatsTheTemplateSlab) {
@@ -119,9 +166,10 @@ TEST(BedWindow, ExtendedSurfaceRepeatsTheTemplateSlab) {
         if (!std::isnan(m0.at(i, j))) EXPECT_EQ(m.at(i, j), m0.at(i, j));
         continue;
       }
-      // k slabs past the front: the cell of the template slab at the same offset into its slab
+      // k slabs past the front: the cell of the template slab (an interior cut [a, a + slab) of
+      // the prepared bin) at the same offset into its slab
       const double into = std::fmod(x - front, slab);
-      const int src = int(std::floor((front - slab + into - m0.x0) / h));
+      const int src = int(std::floor((win.template_from() + into - m0.x0) / h));
       if (src < 0 || src >= m0.nx || std::isnan(m0.at(src, j))) continue;
       EXPECT_EQ(m.at(i, j), m0.at(src, j)) << "cell " << i << ", " << j;
       ++compared;

@@ -15,6 +15,16 @@
 
 namespace regolith {
 
+// The grains inserted smaller than their template grow back by kGrowth of their radius per call,
+// so the overlaps they make with their neighbours rise by tens of micrometres at a time and the
+// packing relaxes around them.
+constexpr double kGrowth = 0.02;
+// A template grain whose rear-face clearance is below this fraction of its radius, or below half
+// the template's smallest radius, is left out: its centre sits in a grain already there. (The
+// second bound keeps the inserted grains' critical time step above twice the bed's time step,
+// which is a fifth of the smallest prepared grain's.)
+constexpr double kMinShrink = 0.35;
+
 namespace {
 Wall& bed_wall(World& w, std::size_t bed_walls, const std::string& name) {
   for (std::size_t k = 0; k < bed_walls; ++k)
@@ -30,6 +40,41 @@ void translate(Wall& wall, const Vec3& d, double dt) {
   wall.advance(dt);
   wall.velocity = v;
   wall.angular_velocity = om;
+}
+// A cut [a, a + slab) through the prepared packing, scored by how its rear face fits its own front
+// face when copies of it are laid one after another (the next copy is the same grains shifted by
+// slab): the grains of the rear face that would have to be left out, then the summed radius those
+// that go in smaller lose.
+struct CutFit {
+  double a = 0;
+  std::size_t left_out = 0;
+  double shrink = 0;
+  bool better_than(const CutFit& o) const {
+    return left_out != o.left_out ? left_out < o.left_out : shrink < o.shrink;
+  }
+};
+
+// The grains' x order once, then every candidate's faces by binary search: each candidate costs
+// (rear-face grains) x (front-face grains).
+CutFit fit_cut(const Particles& p, const std::vector<std::size_t>& by_x, double a, double slab, double reach,
+               double min_radius, double min_shrink) {
+  const auto at = [&](double x) {
+    return std::lower_bound(by_x.begin(), by_x.end(), x, [&](std::size_t k, double v) { return p.x[k].x() < v; });
+  };
+  const auto rear0 = at(a), rear1 = at(a + reach), front0 = at(a + slab - reach), front1 = at(a + slab);
+  CutFit f;
+  f.a = a;
+  for (auto i = rear0; i != rear1; ++i) {
+    const Vec3 c = p.x[*i] + Vec3(slab, 0, 0);  // the rear-face grain in the next copy
+    const double r = p.radius[*i];
+    double clearance = r;
+    for (auto j = front0; j != front1; ++j) clearance = std::min(clearance, (p.x[*j] - c).norm() - p.radius[*j]);
+    if (clearance < std::max(min_shrink * r, min_radius))
+      ++f.left_out;
+    else
+      f.shrink += r - clearance;
+  }
+  return f;
 }
 }  // namespace
 
@@ -53,18 +98,43 @@ BedWindow::BedWindow(Bed& bed, double slab, double behind) : bed_(bed) {
   if (!rear) throw std::logic_error("bed window: wall_x_min is not a plane");
   x_min_ = rear->point().x();
   x_max_ = x_min_ + L;
-  x_front0_ = x_max_;
+  front_ = x_front0_ = x_max_;
+  // The template: of the interior cuts (a grain diameter and a half clear of both end walls,
+  // whose packing is looser beside them), the one whose faces fit best.
+  const double dmax = bed.max_diameter(), margin = 1.5 * dmax;
+  const double lo = x_min_ + margin, hi = x_max_ - margin - slab_;
+  if (!(hi >= lo))
+    throw std::invalid_argument("bed window: the bin (" + number_text(L, 4) + " m) is too short for an interior slab of " +
+                                number_text(slab_, 4) + " m: it needs slab + " + number_text(2 * margin, 4) +
+                                " m (three largest grain diameters)");
+  double rmin = std::numeric_limits<double>::infinity();
+  std::vector<std::size_t> by_x(p.size());
   for (std::size_t k = 0; k < p.size(); ++k) {
+    by_x[k] = k;
+    rmin = std::min(rmin, p.radius[k]);
     next_id_ = std::max(next_id_, p.id[k] + 1);
+  }
+  std::sort(by_x.begin(), by_x.end(), [&](std::size_t i, std::size_t j) { return p.x[i].x() < p.x[j].x(); });
+  const double step = std::max(0.05 * dmax, (hi - lo) / 2000);  // at most 2,001 candidates
+  CutFit best;
+  bool any = false;
+  for (int c = 0; lo + c * step <= hi + 1e-12; ++c) {
+    const CutFit f = fit_cut(p, by_x, lo + c * step, slab_, dmax, 0.5 * rmin, kMinShrink);
+    if (!any || f.better_than(best)) best = f;
+    any = true;
+  }
+  ta_ = best.a;
+  for (std::size_t k = 0; k < p.size(); ++k) {
     const double x = p.x[k].x(), r = p.radius[k];
-    if (x >= x_max_ - slab_ && x < x_max_) {  // by centre: straddlers of the rear face too
-      tx_.push_back(Vec3(x - (x_max_ - slab_), p.x[k].y(), p.x[k].z()));
+    if (x >= ta_ && x < ta_ + slab_) {  // by centre: straddlers of both faces too
+      tx_.push_back(Vec3(x - ta_, p.x[k].y(), p.x[k].z()));
       tr_.push_back(r);
       tv_.push_back(p.v[k]);
       tw_.push_back(p.w[k]);
+      protrusion_ = std::max(protrusion_, x - ta_ + r - slab_);
     }
   }
-  if (tx_.empty()) throw std::invalid_argument("bed window: the front slab holds no whole grain");
+  if (tx_.empty()) throw std::invalid_argument("bed window: the template slab holds no grain");
   tr_min_ = *std::min_element(tr_.begin(), tr_.end());
 }
 
@@ -78,23 +148,13 @@ HeightMap BedWindow::extended_surface(const HeightMap& initial, double x_end) co
   for (int j = 0; j < initial.ny; ++j)
     for (int i = 0; i < nx; ++i) {
       double x = initial.x0 + (i + 0.5) * h;  // cell centre
-      // beyond the original front: the template slab [front - slab, front) repeated
-      if (x >= x_front0_) x = x_front0_ - slab_ + std::fmod(x - x_front0_, slab_);
+      // beyond the original front: the template slab [a, a + slab) repeated
+      if (x >= x_front0_) x = ta_ + std::fmod(x - x_front0_, slab_);
       const int src = int(std::floor((x - initial.x0) / h));
       if (src >= 0 && src < initial.nx) m.z[std::size_t(j) * nx + i] = initial.at(src, j);
     }
   return m;
 }
-
-// The grains inserted smaller than their template grow back by kGrowth of their radius per call,
-// so the overlaps they make with their neighbours rise by tens of micrometres at a time and the
-// packing relaxes around them.
-constexpr double kGrowth = 0.02;
-// A template grain whose rear-face clearance is below this fraction of its radius, or below half
-// the template's smallest radius, is left out: its centre sits in a grain already there. (The
-// second bound keeps the inserted grains' critical time step above twice the bed's time step,
-// which is a fifth of the smallest prepared grain's.)
-constexpr double kMinShrink = 0.35;
 
 void BedWindow::grow() {
   if (growing_.empty()) return;
@@ -122,7 +182,7 @@ bool BedWindow::survey(HeightMap& m) {
   if (shifts_ == 0 || !growing_.empty() || m.nx <= 0 || m.resolution <= 0) return false;
   const double h = m.resolution;
   const int i0 = std::max(0, int(std::ceil((std::max(surveyed_to_, x_front0_) - m.x0) / h - 1e-9)));
-  const int i1 = std::min(m.nx, int(std::floor((x_max_ - 0.5 * slab_ - m.x0) / h + 1e-9)));
+  const int i1 = std::min(m.nx, int(std::floor((front_ - 0.5 * slab_ - m.x0) / h + 1e-9)));
   if (i1 <= i0) return false;
   const HeightMap laid = surface_height_map(std::as_const(bed_.world()).particles(), m.x0 + i0 * h, m.y0, i1 - i0,
                                             m.ny, h);
@@ -143,38 +203,82 @@ int BedWindow::follow(double x) {
     // with an overlap of up to its radius against the wall
     removed_ += w.remove_particles_if_not([&](std::size_t k) { return p.x[k].x() - p.radius[k] >= cut; });
     translate(bed_wall(w, bed_.bed_walls(), "wall_x_min"), Vec3(slab_, 0, 0), w.dt());
-    translate(bed_wall(w, bed_.bed_walls(), "wall_x_max"), Vec3(slab_, 0, 0), w.dt());
-    // The template's rear face straddles x_max: a grain of it that would overlap a grain already
-    // there (the old front slab lay against the wall) goes in at the radius that just clears its
+    // The front wall moves to clear the new copy's front face (the template's, a cut whose grains
+    // reach protrusion_ past it).
+    const double wall_before = x_max_;
+    translate(bed_wall(w, bed_.bed_walls(), "wall_x_max"), Vec3(front_ + slab_ + protrusion_ - x_max_, 0, 0), w.dt());
+    // The template's rear face straddles front_: a grain of it that would overlap a grain already
+    // there (the old front face, up to the wall) goes in at the radius that just clears its
     // neighbours and grows back to its own over the next calls (grow()); leaving such grains out
     // made each seam a loose layer (a solid fraction of 0.45 against 0.55 in the half slab behind
     // it), the ground ahead of a wheel some 13 % looser than the bed it continues.
     std::vector<std::size_t> near;
-    const double reach = x_max_ - 2 * bed_.max_diameter();
+    const double reach = front_ - 2 * bed_.max_diameter();
     for (std::size_t k = 0; k < p.size(); ++k)
       if (p.x[k].x() > reach) near.push_back(k);
-    std::vector<std::pair<std::size_t, double>> keep;  // template grain, radius to insert it at
+    struct Placed {
+      std::size_t k;  // template grain
+      Vec3 c;         // where it goes
+      double r;       // the radius it goes in at
+    };
+    std::vector<Placed> keep;
+    std::vector<std::size_t> misfits;
+    const auto min_radius = [&](std::size_t k) { return std::max(kMinShrink * tr_[k], 0.5 * tr_min_); };
     for (std::size_t k = 0; k < tx_.size(); ++k) {
-      const Vec3 c = tx_[k] + Vec3(x_max_, 0, 0);
+      const Vec3 c = tx_[k] + Vec3(front_, 0, 0);
       double clearance = tr_[k];
-      if (c.x() - tr_[k] < x_max_)
+      if (c.x() - tr_[k] < wall_before)
         for (std::size_t j : near) clearance = std::min(clearance, (p.x[j] - c).norm() - p.radius[j]);
-      if (clearance >= std::max(kMinShrink * tr_[k], 0.5 * tr_min_)) keep.emplace_back(k, clearance < tr_[k] ? clearance * (1 - 1e-9) : tr_[k]);
+      if (clearance >= min_radius(k))
+        keep.push_back(Placed{k, c, clearance < tr_[k] ? clearance * (1 - 1e-9) : tr_[k]});
+      else
+        misfits.push_back(k);
     }
-    for (const auto& [k, r] : keep) {
-      const int i = w.add_sphere(tx_[k] + Vec3(x_max_, 0, 0), r, bed_.grain_material(), tv_[k]);
+    // A grain whose centre would sit in one already there is moved to the nearest place around it
+    // (up to its own radius away) where it clears the old grains, the copy's grains placed so far
+    // and the walls by at least its smallest radius, and goes in there: left out, it would be a
+    // hole in the seam (a few per cent of a slab's grains).
+    const double half_width = 0.5 * bed_.description().width, wall_after = front_ + slab_ + protrusion_;
+    std::size_t relocated = 0;
+    for (std::size_t k : misfits) {
+      const Vec3 c0 = tx_[k] + Vec3(front_, 0, 0);
+      double best = -1;
+      Vec3 best_c = c0;
+      for (int step = 1; step <= 4 && best < 0; ++step)  // nearest shell first
+        for (int dx = -1; dx <= 1; ++dx)
+          for (int dy = -1; dy <= 1; ++dy)
+            for (int dz = -1; dz <= 1; ++dz) {
+              if (dx == 0 && dy == 0 && dz == 0) continue;
+              const Vec3 c = c0 + Vec3(dx, dy, dz).normalized() * (0.25 * step * tr_[k]);
+              double clearance = std::min({tr_[k], half_width - std::abs(c.y()), c.z(), wall_after - c.x()});
+              for (std::size_t j : near) clearance = std::min(clearance, (p.x[j] - c).norm() - p.radius[j]);
+              for (const Placed& o : keep) clearance = std::min(clearance, (o.c - c).norm() - o.r);
+              if (clearance >= min_radius(k) && clearance > best) {
+                best = clearance;
+                best_c = c;
+              }
+            }
+      if (best > 0) {
+        keep.push_back(Placed{k, best_c, best < tr_[k] ? best * (1 - 1e-9) : tr_[k]});
+        ++relocated;
+      }
+    }
+    for (const Placed& o : keep) {
+      const int i = w.add_sphere(o.c, o.r, bed_.grain_material(), tv_[o.k]);
       Particles& q = w.particles();
-      q.w[std::size_t(i)] = tw_[k];
+      q.w[std::size_t(i)] = tw_[o.k];
       q.id[std::size_t(i)] = next_id_;
-      if (r < tr_[k]) {
-        growing_.push_back(Growing{next_id_, tr_[k]});
+      if (o.r < tr_[o.k]) {
+        growing_.push_back(Growing{next_id_, tr_[o.k]});
         ++shrunk_;
       }
       ++next_id_;
     }
+    relocated_ += relocated;
     inserted_ += keep.size();
     x_min_ += slab_;
-    x_max_ += slab_;
+    front_ += slab_;
+    x_max_ = front_ + protrusion_;
     ++shifts_;
     ++moved;
     w.initialise();  // lists for the new grains; the time step is the bed's fixed one

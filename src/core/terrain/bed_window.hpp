@@ -7,25 +7,31 @@
 //   1. the grains not wholly ahead of x_min + slab are removed: the bed the body has already
 //      passed, rut included;
 //   2. both end walls (wall_x_min, wall_x_max) move forward by the slab;
-//   3. the template slab is inserted in the new space at the front, [x_max, x_max + slab): a copy
-//      of the bed's own front slab as it was when the window was made (the grains whose centre
-//      lies in [length - slab, length), with their velocities), translated; a grain of its rear
-//      face that would overlap a grain already there (the old front slab lay against the wall)
-//      goes in at the radius that just clears them, if that is at least 0.35 of its own and half
-//      the template's smallest, and grows back to its own by 2 % per call of follow(); one that
-//      would need less is left out.
+//   3. the template slab is inserted in the new space at the front: a copy of a slab cut from the
+//      interior of the bed as it was when the window was made (the grains whose centre lies in
+//      [a, a + slab), with their velocities), translated, and the front wall moves to just clear
+//      its front face. Of the interior cuts at least a grain diameter and a half from both end
+//      walls, the one whose rear face fits its own front face best (the fewest grains that would
+//      have to go in smaller, then the least overlap) is taken, so that the seams between copies
+//      are as close to a cut through the prepared packing as one slab allows. A grain of the
+//      rear face that would overlap a grain already there goes in at the radius that just clears
+//      them, if that is at least 0.35 of its own and half the template's smallest, and grows back
+//      to its own by 2 % per call of follow(); one that would need less is left out.
 //      Make the window right after Bed::prepare, load or reset.
 // What this changes physically: the ground behind the rear wall is gone, so the rut and whatever
 // it would still push back are cut off `behind` metres behind the body (keep it longer than the
 // disturbed zone behind a wheel, a few wheel radii); the front wall is `length - behind` ahead and
 // new ground appears there, never in front of the body's own disturbance as long as that is
 // shorter than the distance to the front wall; the inserted slab repeats one piece of the
-// prepared bed (its packing and surface) rather than a fresh pluviation, and where it meets the
-// grains before it (a wall-flat face against a straddling one) its rear-face grains are grown in
-// place, pushing their neighbours as they grow: a seam whose packing is a relaxed, not a
-// prepared, one. Grains touching the moved end walls see a wall jump by one slab: the
-// rear one leaves with its grains, the front one moves away from grains that then lean on the
-// inserted slab. The world's time step and grains' material do not change.
+// prepared bed's interior (its packing and surface) rather than a fresh pluviation, so the laid-
+// down ground has the interior's density, not the looser packing a wall leaves beside it; where
+// two copies meet, the rear-face grains that overlap are grown in place, pushing their
+// neighbours as they grow: a seam whose packing is a relaxed, not a prepared, one. The front
+// wall stands at the template's front face, which is a cut, so the grains of that face lean on a
+// wall that touches only the outermost of them until the next slab arrives. Grains touching the
+// moved end walls see a wall jump by one slab: the rear one leaves with its grains, the front one
+// moves away from grains that then lean on the inserted slab. The world's time step and grains'
+// material do not change.
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -48,8 +54,9 @@ class BedWindow {
   int follow(double x);
 
   // The undisturbed surface of the ground the window will lay down, up to x_end: `initial` (the
-  // bed's initial height map, as prepared) with the template slab's cells repeated beyond the
-  // bin's front at every slab, as follow() inserts the template. What a driver measures sinkage
+  // bed's initial height map, as prepared) with the template slab's cells (those of [a, a + slab)
+  // in the prepared bin) repeated beyond the bin's front at every slab, as follow() inserts the
+  // template. What a driver measures sinkage
   // against on a long drive.
   HeightMap extended_surface(const HeightMap& initial, double x_end) const;
 
@@ -62,6 +69,8 @@ class BedWindow {
 
   double x_min() const { return x_min_; }  // rear wall, m
   double x_max() const { return x_max_; }  // front wall, m
+  double front() const { return front_; }  // m, where the next slab's rear face goes (<= x_max)
+  double template_from() const { return ta_; }  // m, the template's rear face a in the prepared bin
   double slab() const { return slab_; }
   double behind() const { return behind_; }
   std::size_t shifts() const { return shifts_; }
@@ -70,19 +79,23 @@ class BedWindow {
   // of those, the rear-face grains inserted smaller than their template (clearing the grains
   // already there) that grow back to it over the next calls to follow()
   std::size_t shrunk() const { return shrunk_; }
+  std::size_t relocated() const { return relocated_; }  // of those, moved off a grain already there
   std::size_t growing() const { return growing_.size(); }  // still smaller than their template
   std::size_t template_grains() const { return tx_.size(); }
 
  private:
   Bed& bed_;
   double slab_ = 0, behind_ = 0, x_min_ = 0, x_max_ = 0;
+  double front_ = 0;            // where the next slab's rear face goes
   double x_front0_ = 0;         // the bin's front wall as the window was made
+  double ta_ = 0;               // the template's rear face in the prepared bin
+  double protrusion_ = 0;       // how far the template's grains reach past its front face
   std::vector<Vec3> tx_;        // template positions, x relative to the slab's rear face
   std::vector<double> tr_;      // template radii
   double tr_min_ = 0;           // the smallest of them
   std::vector<Vec3> tv_, tw_;   // template velocities and spins (as prepared: near rest)
   std::uint64_t next_id_ = 0;   // grains inserted get new, unique ids (contact history keys)
-  std::size_t shifts_ = 0, removed_ = 0, inserted_ = 0, shrunk_ = 0;
+  std::size_t shifts_ = 0, removed_ = 0, inserted_ = 0, shrunk_ = 0, relocated_ = 0;
   struct Growing {
     std::uint64_t id;  // Particles::id
     double radius;     // the template's radius it grows back to
