@@ -36,7 +36,9 @@ particles:
   #   max: 1.8
   shape: sphere                   # sphere | path of a clump template YAML (config/clumps/*.yaml, relative to
                                   # this file, the working folder or the source tree), scaled to the
-                                  # equivalent diameter d50. Default sphere
+                                  # equivalent diameter d50, or of a shape-class mix (config/clumps/
+                                  # fjs1_mix.yaml: templates by number fraction, each scaled to d50).
+                                  # Default sphere
   fill_method: lattice            # lattice (jittered FCC, lowest sites first: settles fastest) | random |
                                   # auto (insertion.hpp). Default lattice
   fill_max_volume_fraction: 0.5   # -, in (0, 0.6]: the container is made taller when the fill would exceed

@@ -408,6 +408,37 @@ TEST(AorRun, TinyClumpPile) {
   EXPECT_EQ(r.metrics.at("terminated_on_ke"), 1.0);
 }
 
+TEST(AorRun, ShapeClassMixFillsEachClassInItsShare) {
+  // A mix of two classes by number (world/clumps.hpp ClumpMix): of 400 clumps, 3/4 dimers and 1/4
+  // trimers, within four binomial standard deviations (8.7 clumps); the run is cut short after
+  // the fill (its pile is not the point).
+  const std::string dir = ::testing::TempDir();
+  {
+    std::ofstream(dir + "/mix_dimer.yaml") << "name: dimer\nunits: mm\nspheres:\n  - [0, 0, 0, 1.5]\n  - [1.8, 0, 0, 1.5]\n";
+    std::ofstream(dir + "/mix_trimer.yaml")
+        << "name: trimer\nunits: mm\nspheres:\n  - [0, 0, 0, 1.2]\n  - [1.5, 0, 0, 1.2]\n  - [0.75, 1.3, 0, 1.2]\n";
+    std::ofstream(dir + "/mix.yaml") << "classes:\n  - {template: mix_dimer.yaml, fraction: 0.75}\n"
+                                     << "  - {template: mix_trimer.yaml, fraction: 0.25}\n";
+  }
+  AorConfig c = tiny_cylinder(0.6, 0.3);
+  c.shape = dir + "/mix.yaml";
+  c.particles = 400;
+  c.max_time = 1e-4;
+  const AorResult r = run_angle_of_repose(c);
+  const double dimers = r.metrics.at("clumps_dimer"), trimers = r.metrics.at("clumps_trimer");
+  std::printf("400 clumps of the 3:1 mix: %.0f dimers, %.0f trimers\n", dimers, trimers);
+  EXPECT_EQ(dimers + trimers, 400.0);
+  EXPECT_NEAR(trimers, 100.0, 4 * std::sqrt(400 * 0.25 * 0.75));
+  // a mix whose fractions do not sum to 1 is refused, naming the key
+  std::ofstream(dir + "/mix_bad.yaml") << "classes:\n  - {template: mix_dimer.yaml, fraction: 0.5}\n";
+  c.shape = dir + "/mix_bad.yaml";
+  const AorResult bad = run_angle_of_repose(c);
+  EXPECT_FALSE(bad.ok);
+  EXPECT_NE(bad.error.find("particles.shape"), std::string::npos) << bad.error;
+  EXPECT_NE(bad.error.find("sum to"), std::string::npos) << bad.error;
+  for (const char* f : {"mix_dimer.yaml", "mix_trimer.yaml", "mix.yaml", "mix_bad.yaml"}) fs::remove(dir + "/" + f);
+}
+
 TEST(AorRun, AngleRisesWithFriction) {
   const AorResult& lo = tiny_run(0.2, 0.3).result;
   const AorResult& hi = tiny_run(0.6, 0.3).result;

@@ -4,6 +4,8 @@
 // angle_of_repose_run.cpp.
 #include "protocols/angle_of_repose.hpp"
 
+#include "world/clumps.hpp"
+
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -22,6 +24,7 @@
 #include "protocols/config_checks.hpp"
 #include "protocols/process_batch.hpp"
 #include "protocols/tool_batch.hpp"
+#include "world/clumps.hpp"
 #include "world/size_distribution.hpp"
 
 namespace regolith {
@@ -395,7 +398,14 @@ void AorConfig::validate() const {
   positive(d50, "particles.d50", "m");
   require(particles >= 10, "particles.count", "must be >= 10");
   require(shape == "sphere" || fs::exists(shape_path()), "particles.shape",
-          "must be 'sphere' or the path of a clump template YAML (not found: '" + shape + "')");
+          "must be 'sphere' or the path of a clump template or shape-class mix YAML (not found: '" + shape + "')");
+  if (shape != "sphere") {
+    try {
+      ClumpMix::load(shape_path());
+    } catch (const std::invalid_argument& e) {
+      require(false, "particles.shape", e.what());
+    }
+  }
   require(shape == "sphere" || size_distribution_yaml.empty(), "particles.size_distribution",
           "clump shapes are scaled to d50; a size distribution is supported for spheres only");
   require(fill_method == "lattice" || fill_method == "random" || fill_method == "auto", "particles.fill_method",

@@ -114,11 +114,15 @@ class Runner {
     d50_ = c_.size_distribution_yaml.empty() ? c_.d50 : psd.d50();
     double unit_volume = kPi / 6 * psd.moment(3);  // mean volume of one filled sphere
     if (c_.shape != "sphere") {
-      ClumpTemplate t = ClumpTemplate::load(c_.shape_path());
-      tmpl_ = t.scaled(c_.d50 / t.equivalent_diameter());
+      // one template, or a mix of shape classes by number; each class at the equivalent
+      // diameter d50, the fill's slots sized for the widest
+      mix_ = ClumpMix::load(c_.shape_path());
       double br = 0;
-      for (std::size_t k = 0; k < tmpl_.offsets.size(); ++k) br = std::max(br, tmpl_.offsets[k].norm() + tmpl_.radii[k]);
-      br = std::max(br, tmpl_.bounding_radius);
+      for (ClumpTemplate& t : mix_.templates) {
+        t = t.scaled(c_.d50 / t.equivalent_diameter());
+        for (std::size_t k = 0; k < t.offsets.size(); ++k) br = std::max(br, t.offsets[k].norm() + t.radii[k]);
+        br = std::max(br, t.bounding_radius);
+      }
       psd = SizeDistribution::monodisperse(2 * br * 1.0001);
       unit_volume = kPi / 6 * std::pow(2 * br, 3);
       clumps_ = true;
@@ -196,9 +200,19 @@ class Runner {
     if (clumps_) {
       ClumpSet& cs = ClumpSet::of(w);
       cs.set_threads(c_.threads);
-      const int ti = cs.add_template(tmpl_);
+      std::vector<int> ti;
+      for (const ClumpTemplate& t : mix_.templates) ti.push_back(cs.add_template(t));
       std::mt19937_64 rng(c_.seed ^ 0x9e3779b97f4a7c15ull);
-      for (std::size_t k = 0; k < ins.placed(); ++k) cs.add(w, ti, mp_, ins.x[k], random_rotation(rng));
+      // the classes from a stream of their own, so one template's orientations are those of any mix
+      std::mt19937_64 classes(c_.seed ^ 0x6a09e667f3bcc909ull);
+      std::uniform_real_distribution<double> u(0, 1);
+      std::vector<std::size_t> count(ti.size(), 0);
+      for (std::size_t k = 0; k < ins.placed(); ++k) {
+        const std::size_t c = ti.size() > 1 ? mix_.pick(u(classes)) : 0;
+        cs.add(w, ti[c], mp_, ins.x[k], random_rotation(rng));
+        ++count[c];
+      }
+      for (std::size_t c = 0; c < ti.size(); ++c) res_.metrics["clumps_" + mix_.templates[c].name] += double(count[c]);
       units_ = ins.placed();
     } else {
       add_to_world(w, ins, mp_);
@@ -544,7 +558,7 @@ class Runner {
   int mp_ = 0, mw_ = 0;
   double d50_ = 0, dmax_ = 0, plate_r_ = 0, outlet_z_ = 0;
   bool clumps_ = false, measured_ = false, stalled_ = false;
-  ClumpTemplate tmpl_;
+  ClumpMix mix_;
   std::size_t units_ = 0, lost_ = 0, source0_ = 0, source_last_ = 0;
   double ke_rest0_ = 0, fraction_ = 0;
   CylinderWall* cylinder_ = nullptr;

@@ -236,7 +236,8 @@ int BedWindow::follow(double x) {
     }
     // A grain whose centre would sit in one already there is moved to the nearest place around it
     // (up to its own radius away) where it clears the old grains, the copy's grains placed so far
-    // and the walls by at least its smallest radius, and goes in there: left out, it would be a
+    // (at their template's radius, to which the shrunk ones grow back) and the walls by at least
+    // its smallest radius, and goes in there: left out, it would be a
     // hole in the seam (a few per cent of a slab's grains).
     const double half_width = 0.5 * bed_.description().width, wall_after = front_ + slab_ + protrusion_;
     std::size_t relocated = 0;
@@ -252,7 +253,8 @@ int BedWindow::follow(double x) {
               const Vec3 c = c0 + Vec3(dx, dy, dz).normalized() * (0.25 * step * tr_[k]);
               double clearance = std::min({tr_[k], half_width - std::abs(c.y()), c.z(), wall_after - c.x()});
               for (std::size_t j : near) clearance = std::min(clearance, (p.x[j] - c).norm() - p.radius[j]);
-              for (const Placed& o : keep) clearance = std::min(clearance, (o.c - c).norm() - o.r);
+              // against the size the copy's grains grow back to, not the size they go in at
+              for (const Placed& o : keep) clearance = std::min(clearance, (o.c - c).norm() - tr_[o.k]);
               if (clearance >= min_radius(k) && clearance > best) {
                 best = clearance;
                 best_c = c;

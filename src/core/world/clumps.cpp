@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -302,6 +303,63 @@ ClumpTemplate ClumpTemplate::load(const std::string& path) {
     throw std::invalid_argument("clump file " + path + ": " + e.what());
   }
   return from_yaml(n, path);
+}
+
+ClumpMix ClumpMix::load(const std::string& path) {
+  YAML::Node n;
+  try {
+    n = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw std::invalid_argument("clump file " + path + ": " + e.what());
+  }
+  ClumpMix mix;
+  if (!n.IsMap() || !n["classes"]) {  // a single template
+    mix.templates.push_back(ClumpTemplate::from_yaml(n, path));
+    mix.fractions.push_back(1.0);
+    return mix;
+  }
+  const YAML::Node classes = n["classes"];
+  if (!classes.IsSequence() || classes.size() == 0)
+    throw std::invalid_argument(path + ": classes: must be a list of {template, fraction}");
+  for (const auto& key : n)
+    if (key.first.as<std::string>() != "classes" && key.first.as<std::string>() != "name")
+      throw std::invalid_argument(path + ": unknown key '" + key.first.as<std::string>() + "' (classes, name)");
+  const std::filesystem::path dir = std::filesystem::path(path).parent_path();
+  double sum = 0;
+  for (std::size_t k = 0; k < classes.size(); ++k) {
+    const YAML::Node c = classes[k];
+    const std::string where = path + ": classes[" + std::to_string(k) + "]";
+    if (!c.IsMap() || !c["template"] || !c["fraction"])
+      throw std::invalid_argument(where + ": needs template and fraction");
+    for (const auto& key : c)
+      if (key.first.as<std::string>() != "template" && key.first.as<std::string>() != "fraction")
+        throw std::invalid_argument(where + ": unknown key '" + key.first.as<std::string>() + "' (template, fraction)");
+    double f = 0;
+    try {
+      f = c["fraction"].as<double>();
+    } catch (const YAML::Exception&) {
+      throw std::invalid_argument(where + ".fraction: must be a number");
+    }
+    if (!(f > 0 && f <= 1)) throw std::invalid_argument(where + ".fraction: must lie in (0, 1]");
+    std::filesystem::path t = c["template"].as<std::string>();
+    if (t.is_relative()) t = dir / t;
+    if (!std::filesystem::exists(t)) throw std::invalid_argument(where + ".template: " + t.string() + " not found");
+    mix.templates.push_back(ClumpTemplate::load(t.string()));
+    mix.fractions.push_back(f);
+    sum += f;
+  }
+  if (std::abs(sum - 1) > 1e-6)
+    throw std::invalid_argument(path + ": classes: the fractions sum to " + std::to_string(sum) + ", not 1");
+  return mix;
+}
+
+std::size_t ClumpMix::pick(double u) const {
+  double c = 0;
+  for (std::size_t k = 0; k + 1 < fractions.size(); ++k) {
+    c += fractions[k];
+    if (u < c) return k;
+  }
+  return fractions.size() - 1;
 }
 
 std::string ClumpTemplate::to_yaml() const {

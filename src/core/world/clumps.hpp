@@ -83,6 +83,21 @@ struct ClumpTemplate {
   }
 };
 
+// Clump shapes mixed by number, as a sample of a soil's grains falls into shape classes (seed
+// 000's four). A mix file (config/clumps/fjs1_mix.yaml):
+//   classes:                      (at least one)
+//     - template: fjs1_flat.yaml  (a ClumpTemplate file, relative to the mix file)
+//       fraction: 0.25            (> 0, by number; the fractions sum to 1)
+// A ClumpTemplate file loads as a mix of one class.
+struct ClumpMix {
+  std::vector<ClumpTemplate> templates;
+  std::vector<double> fractions;  // by number, summing to 1
+  // std::invalid_argument naming the file and key for a malformed mix or template.
+  static ClumpMix load(const std::string& path);
+  // The class a uniform number u in [0, 1) falls into (fractions taken in order).
+  std::size_t pick(double u) const;
+};
+
 // The inverse moments free_rotation uses, once per body instead of every step.
 struct RotorCoeffs {
   Vec3 inv_I = Vec3::Zero();  // 1 / I_k
