@@ -20,7 +20,7 @@ geometry:
   cylinder_height: 0.060
   lift_speed: 0.05
 particles:
-  count: 2000                     # clumps (about 10,000 spheres); the paper's count is not given
+  count: 1000                     # clumps (about 5,000 spheres); the paper's count is not given
   d50: 1.0e-3                     # m, equivalent diameter of every class: the paper sieves its FJS-1 at
                                   # 1.0 mm (a 1 mm mesh on the funnel keeps out grains of 1 mm and more)
                                   # and gives the simulated sizes only in a picture (Figure 7)
@@ -72,5 +72,5 @@ measure:
   num_sections: 36
   section_half_thickness_d50: 1.5
   bin_width_d50: 1.0
-  crop_top_d50: 2.0               # d50: a pile of 2,000 clumps of 1 mm stands about 9 d50 high; the paper
+  crop_top_d50: 2.0               # d50: a pile of 1,000 clumps of 1 mm stands about 7 d50 high; the paper
   crop_bottom_d50: 2.0            # fits the edge of its whole photographed profile

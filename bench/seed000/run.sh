@@ -1,0 +1,43 @@
+#!/bin/bash
+# Seed 000's own model (config/protocols/aor_seed000.yaml: its four clump shape classes,
+# Hertz-Mindlin + JKR, Table 1) through the lifted-funnel angle-of-repose protocol, then the
+# side-by-side tables (compare.py) in OUT/tables.md.
+#
+#   bench/seed000/run.sh OUT [PARTS]
+#
+# PARTS (default "grid gravity"), each a batch in OUT/<part>:
+#   grid      the paper's factorial: static friction 0.2-0.5 in steps of 0.1 x rolling friction
+#             0.01-0.15 in steps of 0.07 (4 x 3 = 12 runs; the text says 9), at 1 g
+#   gravity   the paper's best point (0.4, 0.01) at 1/6 g (1.635 m/s^2) with packing seed 1 (the
+#             grid holds its 1 g run), and at 1 g and 1/6 g with seed 2 (OUT/gravity_seed1, _seed2)
+# Environment: BIN (default build/devel/lib/regolith), PROCESSES (default 2), SET (extra --set
+# arguments for every run, e.g. "--set particles=1000").
+set -euo pipefail
+out=${1:?usage: run.sh OUT [PARTS]}
+parts=${2:-"grid gravity"}
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
+B=${BIN:-$root/build/devel/lib/regolith}
+P=${PROCESSES:-2}
+mkdir -p "$out"
+cfg="$root/config/protocols/aor_seed000.yaml"
+batch() {  # DIR ARGS...: one regolith_aor batch, resumed when its campaign folder is there
+  local dir=$1; shift
+  mkdir -p "$dir"
+  local resume=""
+  [ -d "$dir/campaign" ] && resume="--resume"
+  echo "$(date -u +%FT%TZ) $B/regolith_aor $cfg ${SET:-} $* --processes $P --campaign-dir $dir/campaign --table-file $dir/runs.csv --out $dir" | tee -a "$out/commands.txt"
+  "$B/regolith_aor" "$cfg" ${SET:-} "$@" --processes "$P" --campaign-dir "$dir/campaign" $resume \
+    --table-file "$dir/runs.csv" --out "$dir" > "$dir.log" 2>&1 || echo "$dir: some runs failed (see $dir.log)"
+}
+for part in $parts; do
+  case $part in
+    grid) batch "$out/grid" --grid friction=0.2,0.3,0.4,0.5 --grid rolling_friction=0.01,0.08,0.15 ;;
+    gravity)  # seed 1 at 1 g is the grid's run at the best point
+      batch "$out/gravity_seed1" --set run.seed=1 --grid gravity=1.635
+      batch "$out/gravity_seed2" --set run.seed=2 --grid gravity=9.81,1.635 ;;
+    *) echo "run.sh: unknown part '$part'" >&2; exit 2 ;;
+  esac
+done
+echo "$(date -u +%FT%TZ) done" | tee -a "$out/commands.txt"
+/usr/bin/python3 "$root/bench/seed000/compare.py" "$out" > "$out/tables.md"
+cat "$out/tables.md"
