@@ -44,6 +44,7 @@
 
 #include "io/checkpoint.hpp"
 #include "world/clumps.hpp"
+#include "world/reference_problem.hpp"
 #include "world/world.hpp"
 #if __has_include("geometry/cylinder_wall.hpp")
 #include "geometry/cylinder_wall.hpp"
@@ -54,7 +55,7 @@ using namespace regolith;
 
 namespace {
 
-constexpr double kRadius = 0.75e-3, kDensity = 2900, kDt = 6.5e-6, kSkin = 0.75e-3;
+constexpr double kRadius = 0.75e-3, kDt = 6.5e-6, kSkin = 0.75e-3;
 constexpr double kKeThreshold = 1e-11;
 constexpr std::uint64_t kSeed = 86028121;  // the seed of LIGGGHTS' insert/pack in in.bench_prep
 
@@ -134,23 +135,7 @@ void configure(World& w, int threads) {
   w.settings().time_step = kDt;
   w.settings().skin = kSkin;
   w.settings().threads = threads;
-  Material m;
-  m.density = kDensity;
-  m.youngs_modulus = 45e6;
-  m.poisson_ratio = 0.3;
-  w.materials().add(m);
-  Interaction x;
-  x.restitution = 0.3;
-  x.friction = 0.5;
-  x.rolling_friction = 0.3;
-  w.materials().set_default_interaction(x);
-  ContactModelSpec spec;
-  spec.normal = "hertz";
-  spec.damping = "restitution";
-  spec.tangential = "mindlin_history";
-  spec.rolling = "epsd2";
-  w.set_contact_model(spec);
-  w.emplace_wall<PlaneWall>(Vec3(0, 0, 0), Vec3(0, 0, 1)).name = "floor";
+  use_reference_law_on_floor(w);  // world/reference_problem.hpp
 }
 
 // Random sequential insertion without overlap, fully inside the fill region (as insert/pack

@@ -8,7 +8,7 @@
 #include <utility>
 
 #include "world/clumps.hpp"
-#include "test_reference_law.hpp"
+#include "world/reference_problem.hpp"
 #include "world/world.hpp"
 
 using namespace regolith;
@@ -27,7 +27,7 @@ void build_clump_heap(World& w, int threads, bool sort, bool fused, int slots = 
   w.settings().fused_pass = fused;
   w.settings().time_step_safety = 0.5;
   w.settings().skin = 0.3e-3;
-  test::use_reference_law_on_floor(w);
+  use_reference_law_on_floor(w);
   ClumpSet& cs = ClumpSet::of(w);
   cs.set_threads(threads);
   double reach = 0;

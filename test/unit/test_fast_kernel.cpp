@@ -13,7 +13,7 @@
 #include "contact/kernel.hpp"
 #include "geometry/cylinder_wall.hpp"
 #include "neighbor/neighbor_list.hpp"
-#include "test_reference_law.hpp"
+#include "world/reference_problem.hpp"
 #include "world/world.hpp"
 
 using namespace regolith;
@@ -381,7 +381,7 @@ void build_heap(World& w, int threads, bool sort, int n = 1200) {
   w.settings().threads = threads;
   w.settings().spatial_sort = sort;
   w.settings().spatial_sort_min = 0;
-  test::use_reference_law_on_floor(w);
+  use_reference_law_on_floor(w);
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> u(-1, 1);
   const double r = 0.75e-3, a = 1.52e-3;
@@ -541,7 +541,7 @@ TEST(EngineMachinery, WallReachSetGivesTheSameBits) {
       w->settings().skin = 0.4e-3;
       w->settings().threads = threads;
       w->settings().spatial_sort_min = 0;
-      test::use_reference_law_on_floor(*w);
+      use_reference_law_on_floor(*w);
       const double r = 0.75e-3, a_ = 2.5e-3;
       for (int ix = 0; ix < 10; ++ix)
         for (int iy = 0; iy < 10; ++iy)
