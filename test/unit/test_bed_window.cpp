@@ -85,7 +85,8 @@ TEST(BedWindow, InsertedSlabsHoldTheTemplatesGrains) {
   std::unique_ptr<Bed> bed = Bed::prepare(micro_description());
   World& w = bed->world();
   const double d = bed->max_diameter(), width = bed->description().width, z1 = 0.7 * bed->description().depth;
-  const double interior = solid_fraction(w.particles(), 1.5 * d, bed->length() - 1.5 * d, width, z1);
+  const Particles p0 = w.particles();  // the prepared bed, before the window moves
+  const double interior = solid_fraction(p0, 1.5 * d, bed->length() - 1.5 * d, width, z1);
   BedWindow win(*bed, 0.009, 0.006);
   const double rmin = 0.5 * 2.5e-3;  // the description's smallest grain
   double x = 0.015;
@@ -105,11 +106,24 @@ TEST(BedWindow, InsertedSlabsHoldTheTemplatesGrains) {
   const Particles& p = std::as_const(w).particles();
   for (std::size_t k = 0; k < p.size(); ++k) EXPECT_GE(p.radius[k], rmin * (1 - 1e-12)) << k;
   w.run(1000);
-  // as dense as the prepared bed's interior (an independent measure: the same count on the bed
-  // before the window was made), over as long a stretch of laid-down ground clear of the walls
-  const double laid = solid_fraction(p, std::max(bed->length(), win.x_min() + 1.5 * d), win.front() - 1.5 * d, width, z1);
-  std::printf("solid fraction below %.1f mm: prepared interior %.4f, laid down %.4f\n", 1e3 * z1, interior, laid);
-  EXPECT_NEAR(laid, interior, 0.03 * interior);
+  // As much ground per metre as the prepared bed's interior, and as dense (independent measures:
+  // the same sums on the bed before the window was made). The ground: the whole copies clear of
+  // the rear wall, up to the front wall (a copy's front-face grains lean into the gap before
+  // the wall until the next copy arrives); the density: their solid fraction below z1, away from
+  // both end walls, which scatters by a few per cent with the settling on a stretch this short.
+  const double slab = win.slab();
+  double x0 = bed->length();
+  while (x0 < win.x_min() + 1.5 * d) x0 += slab;
+  const double copies = std::round((win.front() - x0) / slab);
+  ASSERT_GE(copies, 2.0);
+  const double per_copy = solid_fraction(p, x0, win.x_max(), width, 1.0) * (win.x_max() - x0) / copies;
+  const double per_slab0 = solid_fraction(p0, 1.5 * d, bed->length() - 1.5 * d, width, 1.0) * slab;
+  const double laid = solid_fraction(p, x0, win.front() - 1.5 * d, width, z1);
+  std::printf("solid fraction below %.1f mm: prepared interior %.4f, laid down %.4f; grain volume per slab: laid down / "
+              "prepared interior %.4f over %.0f copies (inserted %zu, relocated %zu, shrunk %zu)\n",
+              1e3 * z1, interior, laid, per_copy / per_slab0, copies, win.inserted(), win.relocated(), win.shrunk());
+  EXPECT_NEAR(per_copy, per_slab0, 0.03 * per_slab0);
+  EXPECT_NEAR(laid, interior, 0.05 * interior);
   EXPECT_LT(w.max_speed(), std::sqrt(2 * 9.81 * 2 * bed->max_diameter()));
 }
 

@@ -115,13 +115,37 @@ BedWindow::BedWindow(Bed& bed, double slab, double behind) : bed_(bed) {
     next_id_ = std::max(next_id_, p.id[k] + 1);
   }
   std::sort(by_x.begin(), by_x.end(), [&](std::size_t i, std::size_t j) { return p.x[i].x() < p.x[j].x(); });
+  // Grain volume by centre in [a, b): prefix sums over the x order.
+  std::vector<double> cum(by_x.size() + 1, 0.0);
+  for (std::size_t k = 0; k < by_x.size(); ++k) cum[k + 1] = cum[k] + std::pow(p.radius[by_x[k]], 3);
+  const auto volume = [&](double a, double b) {
+    const auto at = [&](double x) {
+      return std::size_t(std::lower_bound(by_x.begin(), by_x.end(), x,
+                                          [&](std::size_t k, double v) { return p.x[k].x() < v; }) -
+                         by_x.begin());
+    };
+    return cum[at(b)] - cum[at(a)];
+  };
+  // Of the cuts holding the interior's grain volume per length (within 1 %), the best fitting:
+  // choosing on the fit alone prefers cuts with sparse faces, a template some 5 % lighter than
+  // the ground it continues.
+  const double mean = volume(lo, hi + slab_) * slab_ / (hi + slab_ - lo);
   const double step = std::max(0.05 * dmax, (hi - lo) / 2000);  // at most 2,001 candidates
   CutFit best;
+  double best_off = std::numeric_limits<double>::infinity();  // the closest volume, when none is within 1 %
   bool any = false;
   for (int c = 0; lo + c * step <= hi + 1e-12; ++c) {
-    const CutFit f = fit_cut(p, by_x, lo + c * step, slab_, dmax, 0.5 * rmin, kMinShrink);
-    if (!any || f.better_than(best)) best = f;
-    any = true;
+    const double a = lo + c * step, off = std::abs(volume(a, a + slab_) / mean - 1);
+    const bool within = off <= 0.01;
+    if (!within && (any || off >= best_off)) continue;
+    const CutFit f = fit_cut(p, by_x, a, slab_, dmax, 0.5 * rmin, kMinShrink);
+    if (within && (!any || f.better_than(best))) {
+      best = f;
+      any = true;
+    } else if (!within) {
+      best = f;
+      best_off = off;
+    }
   }
   ta_ = best.a;
   for (std::size_t k = 0; k < p.size(); ++k) {
@@ -236,8 +260,8 @@ int BedWindow::follow(double x) {
     }
     // A grain whose centre would sit in one already there is moved to the nearest place around it
     // (up to its own radius away) where it clears the old grains, the copy's grains placed so far
-    // (at their template's radius, to which the shrunk ones grow back) and the walls by at least
-    // its smallest radius, and goes in there: left out, it would be a
+    // (at their template's radius, to which the shrunk ones grow back) by at least its smallest
+    // radius, and the walls (floor, sides, front) by its whole radius, and goes in there: left out, it would be a
     // hole in the seam (a few per cent of a slab's grains).
     const double half_width = 0.5 * bed_.description().width, wall_after = front_ + slab_ + protrusion_;
     std::size_t relocated = 0;
@@ -251,7 +275,9 @@ int BedWindow::follow(double x) {
             for (int dz = -1; dz <= 1; ++dz) {
               if (dx == 0 && dy == 0 && dz == 0) continue;
               const Vec3 c = c0 + Vec3(dx, dy, dz).normalized() * (0.25 * step * tr_[k]);
-              double clearance = std::min({tr_[k], half_width - std::abs(c.y()), c.z(), wall_after - c.x()});
+              // the walls clear of its full radius: it grows back to it, and a wall does not give way
+              if (std::min({half_width - std::abs(c.y()), c.z(), wall_after - c.x()}) < tr_[k]) continue;
+              double clearance = tr_[k];
               for (std::size_t j : near) clearance = std::min(clearance, (p.x[j] - c).norm() - p.radius[j]);
               // against the size the copy's grains grow back to, not the size they go in at
               for (const Placed& o : keep) clearance = std::min(clearance, (o.c - c).norm() - tr_[o.k]);

@@ -1417,9 +1417,10 @@ void World::check_stability() const {
     m << "simulation stopped at step " << steps_ << " (t = " << time_ << " s): particle " << p_.id[at];
     if (bad) m << " has a non-finite position or velocity";
     else
-      m << " moved " << worst << " of its radius in one step (limit " << settings_.max_step_travel
-        << "): the time step " << dt_ << " s is too large for this contact stiffness, or energy is "
-        << "being injected";
+      m << " (radius " << p_.radius[at] << " m, at " << p_.x[at].x() << ", " << p_.x[at].y() << ", " << p_.x[at].z()
+        << " m, " << p_.v[at].norm() << " m/s) moved " << worst << " of its radius in one step (limit "
+        << settings_.max_step_travel << "): the time step " << dt_ << " s is too large for this contact stiffness, "
+        << "or energy is being injected";
     throw SimulationError(m.str());
   }
 }
