@@ -104,7 +104,11 @@ TEST(BedWindow, InsertedSlabsHoldTheTemplatesGrains) {
   EXPECT_GE(double(win.inserted()), 0.97 * double(win.shifts() * win.template_grains()))
       << win.inserted() << " inserted of " << win.shifts() << " x " << win.template_grains();
   const Particles& p = std::as_const(w).particles();
-  for (std::size_t k = 0; k < p.size(); ++k) EXPECT_GE(p.radius[k], rmin * (1 - 1e-12)) << k;
+  // every grain back to its template's size but the few caged by neighbours that did not give way
+  std::size_t small = 0;
+  for (std::size_t k = 0; k < p.size(); ++k) small += p.radius[k] < rmin * (1 - 1e-12) ? 1 : 0;
+  EXPECT_LE(small, win.stalled());
+  EXPECT_LE(double(win.stalled()), 0.02 * double(win.inserted()));
   w.run(1000);
   // As much ground per metre as the prepared bed's interior, and as dense (independent measures:
   // the same sums on the bed before the window was made). The ground: the whole copies clear of
@@ -120,8 +124,9 @@ TEST(BedWindow, InsertedSlabsHoldTheTemplatesGrains) {
   const double per_slab0 = solid_fraction(p0, 1.5 * d, bed->length() - 1.5 * d, width, 1.0) * slab;
   const double laid = solid_fraction(p, x0, win.front() - 1.5 * d, width, z1);
   std::printf("solid fraction below %.1f mm: prepared interior %.4f, laid down %.4f; grain volume per slab: laid down / "
-              "prepared interior %.4f over %.0f copies (inserted %zu, relocated %zu, shrunk %zu)\n",
-              1e3 * z1, interior, laid, per_copy / per_slab0, copies, win.inserted(), win.relocated(), win.shrunk());
+              "prepared interior %.4f over %.0f copies (inserted %zu, relocated %zu, shrunk %zu, stalled %zu)\n",
+              1e3 * z1, interior, laid, per_copy / per_slab0, copies, win.inserted(), win.relocated(), win.shrunk(),
+              win.stalled());
   EXPECT_NEAR(per_copy, per_slab0, 0.03 * per_slab0);
   EXPECT_NEAR(laid, interior, 0.05 * interior);
   EXPECT_LT(w.max_speed(), std::sqrt(2 * 9.81 * 2 * bed->max_diameter()));

@@ -19,6 +19,10 @@ namespace regolith {
 // so the overlaps they make with their neighbours rise by tens of micrometres at a time and the
 // packing relaxes around them.
 constexpr double kGrowth = 0.02;
+// ... and only to overlap what is around it by this fraction of its radius more than it does now;
+// one still short of its radius after kMaxGrowthCalls calls stays as it is.
+constexpr double kGrowthOverlap = 0.02;
+constexpr int kMaxGrowthCalls = 200;
 // A template grain whose rear-face clearance is below this fraction of its radius, or below half
 // the template's smallest radius, is left out: its centre sits in a grain already there. (The
 // second bound keeps the inserted grains' critical time step above twice the bed's time step,
@@ -186,17 +190,40 @@ void BedWindow::grow() {
   Particles& q = w.particles();
   std::unordered_map<std::uint64_t, std::size_t> at;
   for (std::size_t i = 0; i < q.size(); ++i) at[q.id[i]] = i;
+  // A grain grows only as far as it overlaps its neighbours and the walls by kGrowthOverlap more
+  // than it does now: one caged (against the floor, or between grains that do not give way) waits
+  // for them to move instead of building an overlap that blows the bed up when it is released.
+  double x_low = std::numeric_limits<double>::infinity();
+  for (const Growing& g : growing_)
+    if (const auto it = at.find(g.id); it != at.end()) x_low = std::min(x_low, q.x[it->second].x());
+  std::vector<std::size_t> near;
+  const double reach = x_low - 2 * bed_.max_diameter();
+  for (std::size_t k = 0; k < q.size(); ++k)
+    if (q.x[k].x() > reach) near.push_back(k);
+  const double half_width = 0.5 * bed_.description().width;
   std::vector<Growing> still;
-  for (const Growing& g : growing_) {
+  for (Growing g : growing_) {
     const auto it = at.find(g.id);
     if (it == at.end()) continue;  // removed at the rear before it was grown
     const std::size_t i = it->second;
-    const double r = std::min(g.radius, q.radius[i] + kGrowth * g.radius);
-    const double m = w.materials().material(q.material[i]).density * 4.0 / 3.0 * kPi * r * r * r;
-    q.radius[i] = r;
-    q.mass[i] = m;
-    q.inertia[i] = 0.4 * m * r * r;
-    if (r < g.radius) still.push_back(g);
+    const Vec3 c = q.x[i];
+    double room = std::min({half_width - std::abs(c.y()), c.z(), x_max_ - c.x()});
+    for (std::size_t j : near)
+      if (j != i) room = std::min(room, (q.x[j] - c).norm() - q.radius[j]);
+    const double r0 = q.radius[i];
+    const double r = std::max(r0, std::min({g.radius, r0 + kGrowth * g.radius, room + kGrowthOverlap * g.radius}));
+    if (r > r0) {
+      const double m = w.materials().material(q.material[i]).density * 4.0 / 3.0 * kPi * r * r * r;
+      q.radius[i] = r;
+      q.mass[i] = m;
+      q.inertia[i] = 0.4 * m * r * r;
+    }
+    if (r >= g.radius) continue;
+    if (++g.calls >= kMaxGrowthCalls) {  // caged for good: it stays at the size it reached
+      ++stalled_;
+      continue;
+    }
+    still.push_back(g);
   }
   growing_.swap(still);
   w.initialise();  // the lists and per-particle stiffness for the new radii

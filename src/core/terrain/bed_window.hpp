@@ -11,12 +11,16 @@
 //      interior of the bed as it was when the window was made (the grains whose centre lies in
 //      [a, a + slab), with their velocities), translated, and the front wall moves to just clear
 //      its front face. Of the interior cuts at least a grain diameter and a half from both end
-//      walls, the one whose rear face fits its own front face best (the fewest grains that would
-//      have to go in smaller, then the least overlap) is taken, so that the seams between copies
-//      are as close to a cut through the prepared packing as one slab allows. A grain of the
+//      walls that hold the interior's grain volume per length within 1 %, the one whose rear face
+//      fits its own front face best (the fewest grains that would have to go in smaller, then the
+//      least overlap) is taken, so that the seams between copies are as close to a cut through
+//      the prepared packing as one slab allows. A grain of the
 //      rear face that would overlap a grain already there goes in at the radius that just clears
 //      them, if that is at least 0.35 of its own and half the template's smallest, and grows back
-//      to its own by 2 % per call of follow(); one that would need less is left out.
+//      to its own by 2 % per call of follow() as far as its neighbours make room (it never
+//      overlaps them or a wall by more than 2 % of its radius beyond what they do by themselves);
+//      one whose centre would sit in a grain already there is moved to the nearest place within
+//      its radius where it fits (clear of the walls by its whole radius), else left out.
 //      Make the window right after Bed::prepare, load or reset.
 // What this changes physically: the ground behind the rear wall is gone, so the rut and whatever
 // it would still push back are cut off `behind` metres behind the body (keep it longer than the
@@ -81,6 +85,9 @@ class BedWindow {
   std::size_t shrunk() const { return shrunk_; }
   std::size_t relocated() const { return relocated_; }  // of those, moved off a grain already there
   std::size_t growing() const { return growing_.size(); }  // still smaller than their template
+  // of the shrunk ones, those that stopped short of their template's radius, caged by neighbours
+  // that did not give way
+  std::size_t stalled() const { return stalled_; }
   std::size_t template_grains() const { return tx_.size(); }
 
  private:
@@ -95,10 +102,11 @@ class BedWindow {
   double tr_min_ = 0;           // the smallest of them
   std::vector<Vec3> tv_, tw_;   // template velocities and spins (as prepared: near rest)
   std::uint64_t next_id_ = 0;   // grains inserted get new, unique ids (contact history keys)
-  std::size_t shifts_ = 0, removed_ = 0, inserted_ = 0, shrunk_ = 0, relocated_ = 0;
+  std::size_t shifts_ = 0, removed_ = 0, inserted_ = 0, shrunk_ = 0, relocated_ = 0, stalled_ = 0;
   struct Growing {
     std::uint64_t id;  // Particles::id
     double radius;     // the template's radius it grows back to
+    int calls = 0;     // growth steps taken
   };
   std::vector<Growing> growing_;
   double surveyed_to_ = 0;  // m: survey() has measured the laid-down cells before this x
