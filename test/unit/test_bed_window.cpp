@@ -93,10 +93,14 @@ TEST(BedWindow, InsertedSlabsHoldTheTemplatesGrains) {
   const std::uint64_t per = std::uint64_t(2e-3 / w.dt());
   for (int k = 0; k < 5; ++k) {
     x += 0.009;
-    for (int c = 0; c < 60; ++c) {  // growth: 2 % of a radius per call
+    for (int c = 0; c < 60; ++c) {  // growth: 2 % of a radius per call, as far as there is room
       win.follow(x);
       w.run(per);
     }
+  }
+  for (int c = 0; c < 200 && win.growing() > 0; ++c) {  // the last copy's grains finish growing
+    win.follow(x);
+    w.run(per);
   }
   EXPECT_GE(win.shifts(), 5u);
   EXPECT_GT(win.shrunk(), 0u) << "no rear-face grain met the old front face";

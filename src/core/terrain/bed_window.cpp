@@ -184,6 +184,15 @@ HeightMap BedWindow::extended_surface(const HeightMap& initial, double x_end) co
   return m;
 }
 
+// A grain inserted smaller than the template's smallest has that grain's mass until it grows past
+// it: its critical time step stays at least that of the prepared bed's smallest grain, which the
+// bed's time step is a fifth of. At its own mass, a grain of half that radius caged by several
+// stiff contacts went unstable at that step.
+double BedWindow::mass_of(double r) const {
+  const double rm = std::max(r, tr_min_);
+  return bed_.world().materials().material(bed_.grain_material()).density * 4.0 / 3.0 * kPi * rm * rm * rm;
+}
+
 void BedWindow::grow() {
   if (growing_.empty()) return;
   World& w = bed_.world();
@@ -213,7 +222,7 @@ void BedWindow::grow() {
     const double r0 = q.radius[i];
     const double r = std::max(r0, std::min({g.radius, r0 + kGrowth * g.radius, room + kGrowthOverlap * g.radius}));
     if (r > r0) {
-      const double m = w.materials().material(q.material[i]).density * 4.0 / 3.0 * kPi * r * r * r;
+      const double m = mass_of(r);
       q.radius[i] = r;
       q.mass[i] = m;
       q.inertia[i] = 0.4 * m * r * r;
@@ -324,6 +333,9 @@ int BedWindow::follow(double x) {
       q.w[std::size_t(i)] = tw_[o.k];
       q.id[std::size_t(i)] = next_id_;
       if (o.r < tr_[o.k]) {
+        const double m = mass_of(o.r);
+        q.mass[std::size_t(i)] = m;
+        q.inertia[std::size_t(i)] = 0.4 * m * o.r * o.r;
         growing_.push_back(Growing{next_id_, tr_[o.k]});
         ++shrunk_;
       }

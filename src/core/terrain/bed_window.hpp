@@ -19,7 +19,7 @@
 //      them, if that is at least 0.35 of its own and half the template's smallest, and grows back
 //      to its own by 2 % per call of follow() as far as its neighbours make room (it never
 //      overlaps them or a wall by more than 2 % of its radius beyond what they do by themselves);
-//      one whose centre would sit in a grain already there is moved to the nearest place within
+//      one that would need less is moved to the nearest place within
 //      its radius where it fits (clear of the walls by its whole radius), else left out.
 //      Make the window right after Bed::prepare, load or reset.
 // What this changes physically: the ground behind the rear wall is gone, so the rut and whatever
@@ -111,6 +111,7 @@ class BedWindow {
   std::vector<Growing> growing_;
   double surveyed_to_ = 0;  // m: survey() has measured the laid-down cells before this x
   void grow();  // one growth step of the grains inserted smaller
+  double mass_of(double r) const;  // kg, of an inserted grain of radius r
 };
 
 }  // namespace regolith
