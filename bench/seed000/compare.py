@@ -53,9 +53,11 @@ def fit_plane(pts):
 
 def main(out):
     grid = read(os.path.join(out, "grid", "runs.csv"))
+    if not grid:  # the subset of the grid's points (run.sh subset)
+        grid = read(os.path.join(out, "subset_friction", "runs.csv")) + read(os.path.join(out, "subset_rolling", "runs.csv"))
     print("# Seed 000 (FJS-1): the paper's numbers beside this engine's runs of its model\n")
     if grid:
-        print("## The friction x rolling-friction grid at 1 g\n")
+        print("## The friction x rolling-friction grid at 1 g (the points run)\n")
         print("| static friction mu1 | rolling friction mu2 | ours (deg) | section std (deg) | paper's eq. (2) (deg) | ours - eq. (2) | wall (min) | status |")
         print("|---|---|---|---|---|---|---|---|")
         pts = []

@@ -8,6 +8,9 @@
 # PARTS (default "grid gravity"), each a batch in OUT/<part>:
 #   grid      the paper's factorial: static friction 0.2-0.5 in steps of 0.1 x rolling friction
 #             0.01-0.15 in steps of 0.07 (4 x 3 = 12 runs; the text says 9), at 1 g
+#   subset    four of the grid's points: friction 0.2, 0.4, 0.5 at rolling friction 0.01 (the
+#             paper's best row) and rolling friction 0.15 at friction 0.4 (OUT/subset_friction,
+#             OUT/subset_rolling): both slopes of equation 2 for a third of the grid's cost
 #   gravity   the paper's best point (0.4, 0.01) at 1/6 g (1.635 m/s^2) with packing seed 1 (the
 #             grid holds its 1 g run), and at 1 g and 1/6 g with seed 2 (OUT/gravity_seed1, _seed2)
 # Environment: BIN (default build/devel/lib/regolith), PROCESSES (default 2), SET (extra --set
@@ -32,6 +35,9 @@ batch() {  # DIR ARGS...: one regolith_aor batch, resumed when its campaign fold
 for part in $parts; do
   case $part in
     grid) batch "$out/grid" --grid friction=0.2,0.3,0.4,0.5 --grid rolling_friction=0.01,0.08,0.15 ;;
+    subset)
+      batch "$out/subset_friction" --grid friction=0.4,0.2,0.5 --grid rolling_friction=0.01
+      batch "$out/subset_rolling" --grid friction=0.4 --grid rolling_friction=0.15 ;;
     gravity)  # seed 1 at 1 g is the grid's run at the best point
       batch "$out/gravity_seed1" --set run.seed=1 --grid gravity=1.635
       batch "$out/gravity_seed2" --set run.seed=2 --grid gravity=9.81,1.635 ;;
