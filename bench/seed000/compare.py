@@ -1,20 +1,40 @@
 #!/usr/bin/python3
-"""Seed 000's numbers beside this engine's runs of the paper's model (bench/seed000/run.sh OUT):
+"""Seed 000's numbers beside this engine's runs of the paper's model (bench/seed000/run.sh OUT;
+REMEASURE=<built remeasure.cpp> to measure every pile again with half-d50 bins):
 reads OUT/grid/runs.csv (the friction x rolling-friction factorial) and OUT/gravity_seed*/runs.csv
 (the best point at 1 g and 1/6 g) and prints Markdown tables: the grid against the paper's
 regression (its equation 2), our own regression of the same form, the friction that gives the
 measured 40.9 deg at the paper's rolling friction, and the gravity effect."""
-import csv, glob, math, os, sys
+import csv, glob, math, os, subprocess, sys
 
 PAPER_EQ2 = (103.0, 25.4762, 0.2619)  # AoR = a mu1 + b mu2 + c (deg)
 PAPER_BEST = (0.4, 0.01, 41.1)        # the grid point closest to the experiment, and its angle
 MEASURED = (40.9, 1.17)               # FJS-1, five experiments (deg)
 
 
+REMEASURE = os.environ.get("REMEASURE", "")  # bench/seed000/remeasure.cpp, built (see its header)
+D50 = 1.0e-3
+
+
 def read(path):
+    """A batch's runs.csv; with $REMEASURE, each ok run's final pile measured again with half-d50
+    radial bins (remeasure's angle, std, sides), as remeasured_* keys."""
     if not os.path.exists(path):
         return []
-    return [r for r in csv.DictReader(open(path))]
+    rows = [r for r in csv.DictReader(open(path))]
+    for r in rows:
+        frame = os.path.join(os.path.dirname(path), "run_%s" % r["run"], "vtk", "particles_000000.vtp")
+        if REMEASURE and r["ok"] == "1" and os.path.exists(frame):
+            out = subprocess.run([REMEASURE, frame, str(D50), "0.5", "2", "5"], capture_output=True, text=True)
+            if out.returncode == 0:
+                a, sd, n = out.stdout.split()[:3]
+                r["remeasured_deg"], r["remeasured_std_deg"], r["remeasured_sides"] = float(a), float(sd), int(n)
+    return rows
+
+
+def angle(r):
+    """The angle used below: the half-d50 measurement where there is one, else the run's."""
+    return r.get("remeasured_deg", float(r["angle_deg"]))
 
 
 def eq2(mu1, mu2):
@@ -58,18 +78,20 @@ def main(out):
     print("# Seed 000 (FJS-1): the paper's numbers beside this engine's runs of its model\n")
     if grid:
         print("## The friction x rolling-friction grid at 1 g (the points run)\n")
-        print("| static friction mu1 | rolling friction mu2 | ours (deg) | section std (deg) | paper's eq. (2) (deg) | ours - eq. (2) | wall (min) | status |")
+        print("| static friction mu1 | rolling friction mu2 | ours, the run's 1 d50 bins (deg; sides) | ours, half-d50 bins (deg +- section std; sides) | paper's eq. (2) (deg) | ours - eq. (2) | wall (min) | status |")
         print("|---|---|---|---|---|---|---|---|")
         pts = []
         for r in grid:
             m1, m2 = float(r["friction"]), float(r["rolling_friction"])
             ok = r["ok"] == "1"
-            a = float(r["angle_deg"]) if ok else float("nan")
+            a = angle(r) if ok else float("nan")
             if ok:
                 pts.append((m1, m2, a))
             status = "ok" if ok else (r.get("error") or "failed")[:80]
+            re = ("%.1f +- %.1f; %d" % (r["remeasured_deg"], r["remeasured_std_deg"], r["remeasured_sides"])
+                  if "remeasured_deg" in r else "-")
             print("| %.2f | %.2f | %s | %s | %.1f | %s | %.1f | %s |" % (
-                m1, m2, "%.1f" % a if ok else "-", "%.1f" % float(r["angle_std_deg"]) if ok else "-", eq2(m1, m2),
+                m1, m2, "%.1f" % float(r["angle_deg"]) if ok else "-", re, eq2(m1, m2),
                 "%+.1f" % (a - eq2(m1, m2)) if ok else "-", float(r["wall_time_s"]) / 60, status))
         best = [p for p in pts if abs(p[0] - PAPER_BEST[0]) < 1e-9 and abs(p[1] - PAPER_BEST[1]) < 1e-9]
         if best:
@@ -92,13 +114,13 @@ def main(out):
     grav = []
     for r in grid:  # the grid's run at the best point is packing seed 1 at 1 g
         if abs(float(r["friction"]) - PAPER_BEST[0]) < 1e-9 and abs(float(r["rolling_friction"]) - PAPER_BEST[1]) < 1e-9:
-            grav.append(("1", 9.81, r["ok"] == "1", float(r["angle_deg"]), float(r["angle_std_deg"]),
+            grav.append(("1", 9.81, r["ok"] == "1", angle(r), r.get("remeasured_std_deg", float(r["angle_std_deg"])),
                          float(r["wall_time_s"])))
     for f in sorted(glob.glob(os.path.join(out, "gravity_seed*", "runs.csv"))):
         seed = f.split("gravity_seed")[1].split(os.sep)[0]
         for r in read(f):
-            grav.append((seed, float(r["gravity"]), r["ok"] == "1", float(r["angle_deg"]), float(r["angle_std_deg"]),
-                         float(r["wall_time_s"])))
+            grav.append((seed, float(r["gravity"]), r["ok"] == "1", angle(r),
+                         r.get("remeasured_std_deg", float(r["angle_std_deg"])), float(r["wall_time_s"])))
     if grav:
         print("\n## Gravity at the best point (%.1f, %.2f)\n" % PAPER_BEST[:2])
         print("| packing seed | gravity (m/s^2) | ours (deg) | section std (deg) | wall (min) |")

@@ -1,7 +1,7 @@
 #!/bin/bash
 # Seed 000's own model (config/protocols/aor_seed000.yaml: its four clump shape classes,
 # Hertz-Mindlin + JKR, Table 1) through the lifted-funnel angle-of-repose protocol, then the
-# side-by-side tables (compare.py) in OUT/tables.md.
+# side-by-side tables (compare.py, with every pile measured again by remeasure.cpp) in OUT/tables.md.
 #
 #   bench/seed000/run.sh OUT [PARTS]
 #
@@ -45,5 +45,9 @@ for part in $parts; do
   esac
 done
 echo "$(date -u +%FT%TZ) done" | tee -a "$out/commands.txt"
-/usr/bin/python3 "$root/bench/seed000/compare.py" "$out" > "$out/tables.md"
+# every pile measured again with half-d50 radial bins (remeasure.cpp: the piles are ~10 d50 wide)
+lib=$(cd "$B/.." && pwd)
+g++ -O2 -std=gnu++17 -I"$root/src/core" -isystem /usr/include/eigen3 "$root/bench/seed000/remeasure.cpp" \
+  -o "$out/remeasure" -L"$lib" -lregolith_core -Wl,-rpath,"$lib"
+REMEASURE="$out/remeasure" /usr/bin/python3 "$root/bench/seed000/compare.py" "$out" > "$out/tables.md"
 cat "$out/tables.md"
