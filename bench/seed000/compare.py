@@ -73,12 +73,14 @@ def fit_plane(pts):
 
 def main(out):
     grid = read(os.path.join(out, "grid", "runs.csv"))
-    if not grid:  # the subset of the grid's points (run.sh subset)
-        grid = read(os.path.join(out, "subset_friction", "runs.csv")) + read(os.path.join(out, "subset_rolling", "runs.csv"))
+    if not grid:  # the grid's points run as parts (run.sh subset, grid_rest)
+        for part in ("subset_friction", "subset_rolling", "grid_rest_friction", "grid_rest_rolling", "grid_rest_corners"):
+            grid += read(os.path.join(out, part, "runs.csv"))
+        grid.sort(key=lambda r: (float(r["friction"]), float(r["rolling_friction"])))
     print("# Seed 000 (FJS-1): the paper's numbers beside this engine's runs of its model\n")
     if grid:
         print("## The friction x rolling-friction grid at 1 g (the points run)\n")
-        print("| static friction mu1 | rolling friction mu2 | ours, the run's 1 d50 bins (deg; sides) | ours, half-d50 bins (deg +- section std; sides) | paper's eq. (2) (deg) | ours - eq. (2) | wall (min) | status |")
+        print("| static friction mu1 | rolling friction mu2 | ours, the run's 1 d50 bins (deg; sides) | ours, half-d50 bins (deg +- section std; sides) | paper's eq. (2) (deg) | ours - eq. (2) | wall (min, beside other jobs) | status |")
         print("|---|---|---|---|---|---|---|---|")
         pts = []
         for r in grid:
@@ -104,25 +106,44 @@ def main(out):
             print("|---|---|---|---|---|")
             print("| paper, eq. (2) | %.1f | %.2f | %.2f | not given |" % PAPER_EQ2)
             print("| ours (%d runs) | %.1f | %.2f | %.2f | %.3f |" % (len(pts), a, b, c, r2))
-            mu1 = (MEASURED[0] - c - b * PAPER_BEST[1]) / a if a != 0 else float("nan")
+            if a <= 0:
+                print("\nOur regression's friction coefficient is not positive: over mu1 = 0.2-0.5 these piles do not"
+                      " resolve the static friction, so no friction is calibrated from them (eq. (2) gives mu1 = %.3f"
+                      " for %.1f deg at mu2 = %.2f)." % ((MEASURED[0] - PAPER_EQ2[2] - PAPER_EQ2[1] * PAPER_BEST[1])
+                                                        / PAPER_EQ2[0], MEASURED[0], PAPER_BEST[1]))
+                a = float("nan")
+            mu1 = (MEASURED[0] - c - b * PAPER_BEST[1]) / a if a == a else float("nan")
             lo = (MEASURED[0] - MEASURED[1] - c - b * PAPER_BEST[1]) / a if a != 0 else float("nan")
             hi = (MEASURED[0] + MEASURED[1] - c - b * PAPER_BEST[1]) / a if a != 0 else float("nan")
-            print("\nCalibrated (our regression solved for the measured %.1f deg at mu2 = %.2f): mu1 = %.3f"
+            if a == a:
+                print("\nCalibrated (our regression solved for the measured %.1f deg at mu2 = %.2f): mu1 = %.3f"
                   " (%.3f-%.3f for the experiment's +- %.2f deg); the paper's answer is mu1 = 0.4 (eq. (2) gives"
                   " %.3f)." % (MEASURED[0], PAPER_BEST[1], mu1, min(lo, hi), max(lo, hi), MEASURED[1],
                                (MEASURED[0] - PAPER_EQ2[2] - PAPER_EQ2[1] * PAPER_BEST[1]) / PAPER_EQ2[0]))
+    best_runs = [("1", r) for r in grid if abs(float(r["friction"]) - PAPER_BEST[0]) < 1e-9
+                 and abs(float(r["rolling_friction"]) - PAPER_BEST[1]) < 1e-9 and r["ok"] == "1"]
+    for f in sorted(glob.glob(os.path.join(out, "scatter_seed*", "runs.csv"))):
+        seed = f.split("scatter_seed")[1].split(os.sep)[0]
+        best_runs += [(seed, r) for r in read(f) if r["ok"] == "1"]
+    if len(best_runs) > 1:
+        v = [angle(r) for _, r in best_runs]
+        m = sum(v) / len(v)
+        sd = math.sqrt(sum((x - m) ** 2 for x in v) / (len(v) - 1))
+        print("\n## Packing scatter at the best point (%.1f, %.2f), 1 g\n" % PAPER_BEST[:2])
+        print("| packing seed | ours (deg) |")
+        print("|---|---|")
+        for s_, r in best_runs:
+            print("| %s | %.1f |" % (s_, angle(r)))
+        print("\nMean %.1f deg, standard deviation %.1f deg over %d piles: a single pile's angle is known to"
+              " about that." % (m, sd, len(v)))
     grav = []
-    for r in grid:  # the grid's run at the best point is packing seed 1 at 1 g
-        if abs(float(r["friction"]) - PAPER_BEST[0]) < 1e-9 and abs(float(r["rolling_friction"]) - PAPER_BEST[1]) < 1e-9:
-            grav.append(("1", 9.81, r["ok"] == "1", angle(r), r.get("remeasured_std_deg", float(r["angle_std_deg"])),
-                         float(r["wall_time_s"])))
     for f in sorted(glob.glob(os.path.join(out, "gravity_seed*", "runs.csv"))):
         seed = f.split("gravity_seed")[1].split(os.sep)[0]
         for r in read(f):
             grav.append((seed, float(r["gravity"]), r["ok"] == "1", angle(r),
                          r.get("remeasured_std_deg", float(r["angle_std_deg"])), float(r["wall_time_s"])))
     if grav:
-        print("\n## Gravity at the best point (%.1f, %.2f)\n" % PAPER_BEST[:2])
+        print("\n## Gravity at the best point (%.1f, %.2f), 16 mm outlet\n" % PAPER_BEST[:2])
         print("| packing seed | gravity (m/s^2) | ours (deg) | section std (deg) | wall (min) |")
         print("|---|---|---|---|---|")
         for s, g, ok, a, sd, w in grav:

@@ -11,8 +11,10 @@
 #   subset    four of the grid's points: friction 0.2, 0.4, 0.5 at rolling friction 0.01 (the
 #             paper's best row) and rolling friction 0.15 at friction 0.4 (OUT/subset_friction,
 #             OUT/subset_rolling): both slopes of equation 2 for a third of the grid's cost
-#   gravity   the paper's best point (0.4, 0.01) at 1/6 g (1.635 m/s^2) with packing seed 1 (the
-#             grid holds its 1 g run), and at 1 g and 1/6 g with seed 2 (OUT/gravity_seed1, _seed2)
+#   gravity   the paper's best point (0.4, 0.01) at 1 g and 1/6 g (1.635 m/s^2), packing seeds 1
+#             and 2 (OUT/gravity_seed1, _seed2), through a 16 mm outlet (at 1/6 g the 8 mm one clogs)
+#   grid_rest the grid's eight points that the subset leaves out (subset + grid_rest = grid)
+#   scatter   the best point at packing seeds 2 and 3 (OUT/scatter_seed2, _seed3; seed 1 is the grid's)
 # Environment: BIN (default build/devel/lib/regolith), PROCESSES (default 2), SET (extra --set
 # arguments for every run, e.g. "--set particles=1000").
 set -euo pipefail
@@ -38,9 +40,16 @@ for part in $parts; do
     subset)
       batch "$out/subset_friction" --grid friction=0.4,0.2,0.5 --grid rolling_friction=0.01
       batch "$out/subset_rolling" --grid friction=0.4 --grid rolling_friction=0.15 ;;
-    gravity)  # seed 1 at 1 g is the grid's run at the best point
-      batch "$out/gravity_seed1" --set run.seed=1 --grid gravity=1.635
-      batch "$out/gravity_seed2" --set run.seed=2 --grid gravity=9.81,1.635 ;;
+    gravity)  # a 16 mm outlet: at 1/6 g the cohesive clumps arch over the 8 mm one
+      for s in 1 2; do
+        batch "$out/gravity_seed$s" --set run.seed=$s --set geometry.funnel_outlet_diameter=0.016 --grid gravity=9.81,1.635
+      done ;;
+    scatter)  # the best point again at packing seeds 2 and 3: how far one pile's angle scatters
+      for s in 2 3; do batch "$out/scatter_seed$s" --set run.seed=$s --grid friction=0.4; done ;;
+    grid_rest)  # the grid's points that the subset leaves out
+      batch "$out/grid_rest_friction" --grid friction=0.3 --grid rolling_friction=0.01,0.08,0.15
+      batch "$out/grid_rest_rolling" --grid friction=0.2,0.4,0.5 --grid rolling_friction=0.08
+      batch "$out/grid_rest_corners" --grid friction=0.2,0.5 --grid rolling_friction=0.15 ;;
     *) echo "run.sh: unknown part '$part'" >&2; exit 2 ;;
   esac
 done
