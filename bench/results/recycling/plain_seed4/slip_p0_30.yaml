@@ -1,7 +1,7 @@
 # Steady means of a single-wheel run (regolith_wheel); std over the steady window's samples
 ok: true
 failure: ""
-bed: /work/bench_work/recycling_plain456/plain_seed4/bed/bed.yaml
+bed: $BENCH_WORK/recycling_plain456/plain_seed4/bed/bed.yaml
 grains: 15965
 gravity_m_s2: 9.81
 set_slip: 0.3

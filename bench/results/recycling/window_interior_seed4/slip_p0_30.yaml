@@ -1,7 +1,7 @@
 # Steady means of a single-wheel run (regolith_wheel); std over the steady window's samples
 ok: true
 failure: ""
-bed: /work/bench_work/recycling_final/window_seed4/bed/bed.yaml
+bed: $BENCH_WORK/recycling_final/window_seed4/bed/bed.yaml
 grains: 5294
 recycling:
   shifts: 19
