@@ -43,5 +43,5 @@ recycling:                   # the window that follows a body on long drives (te
   enabled: false             # -, true: the single-wheel run (regolith_wheel) follows the wheel with a BedWindow; default false
   window_length: 0           # m, the window is the bin itself: 0 or bin.length; default 0
   slab: 0                    # m moved per shift, < bin.length / 2; 0 = a tenth of bin.length, at least 3 largest grain diameters; default 0
-  behind: 0                  # m of bed kept behind the followed point, >= 0; 0 = a quarter of the window; default 0
+  behind: 0                  # m of bed kept behind the followed point, >= 0 (behind a wheel: five wheel radii or more); 0 = a quarter of the window; default 0
 height_map_resolution: 0     # m, cell of the stats' height map, >= 0; 0 = the grains' d50; default 0
