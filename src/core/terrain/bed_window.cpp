@@ -45,6 +45,27 @@ void translate(Wall& wall, const Vec3& d, double dt) {
   wall.velocity = v;
   wall.angular_velocity = om;
 }
+// The first of the grains in x order (by_x) whose centre lies at or beyond x.
+std::vector<std::size_t>::const_iterator first_at(const Particles& p, const std::vector<std::size_t>& by_x, double x) {
+  return std::lower_bound(by_x.begin(), by_x.end(), x, [&](std::size_t k, double v) { return p.x[k].x() < v; });
+}
+
+// How far a sphere centred at c can reach before it touches one of the grains [first, last) (their
+// indices), at most `cap`: the smallest |x_j - c| - r_j, the gap a grain there leaves it.
+template <class It>
+double clearance(const Particles& p, It first, It last, const Vec3& c, double cap) {
+  for (It j = first; j != last; ++j) cap = std::min(cap, (p.x[*j] - c).norm() - p.radius[*j]);
+  return cap;
+}
+
+// The grains whose centre lies beyond x (where an inserted or growing grain can meet them).
+std::vector<std::size_t> grains_beyond(const Particles& p, double x) {
+  std::vector<std::size_t> near;
+  for (std::size_t k = 0; k < p.size(); ++k)
+    if (p.x[k].x() > x) near.push_back(k);
+  return near;
+}
+
 // A cut [a, a + slab) through the prepared packing, scored by how its rear face fits its own front
 // face when copies of it are laid one after another (the next copy is the same grains shifted by
 // slab): the grains of the rear face that would have to be left out, then the summed radius those
@@ -62,17 +83,14 @@ struct CutFit {
 // (rear-face grains) x (front-face grains).
 CutFit fit_cut(const Particles& p, const std::vector<std::size_t>& by_x, double a, double slab, double reach,
                double min_radius, double min_shrink) {
-  const auto at = [&](double x) {
-    return std::lower_bound(by_x.begin(), by_x.end(), x, [&](std::size_t k, double v) { return p.x[k].x() < v; });
-  };
-  const auto rear0 = at(a), rear1 = at(a + reach), front0 = at(a + slab - reach), front1 = at(a + slab);
+  const auto rear0 = first_at(p, by_x, a), rear1 = first_at(p, by_x, a + reach);
+  const auto front0 = first_at(p, by_x, a + slab - reach), front1 = first_at(p, by_x, a + slab);
   CutFit f;
   f.a = a;
   for (auto i = rear0; i != rear1; ++i) {
     const Vec3 c = p.x[*i] + Vec3(slab, 0, 0);  // the rear-face grain in the next copy
     const double r = p.radius[*i];
-    double clearance = r;
-    for (auto j = front0; j != front1; ++j) clearance = std::min(clearance, (p.x[*j] - c).norm() - p.radius[*j]);
+    const double clearance = regolith::clearance(p, front0, front1, c, r);
     if (clearance < std::max(min_shrink * r, min_radius))
       ++f.left_out;
     else
@@ -123,11 +141,7 @@ BedWindow::BedWindow(Bed& bed, double slab, double behind) : bed_(bed) {
   std::vector<double> cum(by_x.size() + 1, 0.0);
   for (std::size_t k = 0; k < by_x.size(); ++k) cum[k + 1] = cum[k] + std::pow(p.radius[by_x[k]], 3);
   const auto volume = [&](double a, double b) {
-    const auto at = [&](double x) {
-      return std::size_t(std::lower_bound(by_x.begin(), by_x.end(), x,
-                                          [&](std::size_t k, double v) { return p.x[k].x() < v; }) -
-                         by_x.begin());
-    };
+    const auto at = [&](double x) { return std::size_t(first_at(p, by_x, x) - by_x.begin()); };
     return cum[at(b)] - cum[at(a)];
   };
   // Of the cuts holding the interior's grain volume per length (within 1 %), the best fitting:
@@ -188,9 +202,17 @@ HeightMap BedWindow::extended_surface(const HeightMap& initial, double x_end) co
 // it: its critical time step stays at least that of the prepared bed's smallest grain, which the
 // bed's time step is a fifth of. At its own mass, a grain of half that radius caged by several
 // stiff contacts went unstable at that step.
-double BedWindow::mass_of(double r) const {
+void BedWindow::set_radius(std::size_t i, double r) {
+  Particles& q = bed_.world().particles();
   const double rm = std::max(r, tr_min_);
-  return bed_.world().materials().material(bed_.grain_material()).density * 4.0 / 3.0 * kPi * rm * rm * rm;
+  const double m = bed_.world().materials().material(bed_.grain_material()).density * 4.0 / 3.0 * kPi * rm * rm * rm;
+  q.radius[i] = r;
+  q.mass[i] = m;
+  q.inertia[i] = 0.4 * m * r * r;
+}
+
+double BedWindow::wall_room(const Vec3& c, double front_wall) const {
+  return std::min({0.5 * bed_.description().width - std::abs(c.y()), c.z(), front_wall - c.x()});
 }
 
 void BedWindow::grow() {
@@ -205,28 +227,20 @@ void BedWindow::grow() {
   double x_low = std::numeric_limits<double>::infinity();
   for (const Growing& g : growing_)
     if (const auto it = at.find(g.id); it != at.end()) x_low = std::min(x_low, q.x[it->second].x());
-  std::vector<std::size_t> near;
-  const double reach = x_low - 2 * bed_.max_diameter();
-  for (std::size_t k = 0; k < q.size(); ++k)
-    if (q.x[k].x() > reach) near.push_back(k);
-  const double half_width = 0.5 * bed_.description().width;
+  const std::vector<std::size_t> near = grains_beyond(q, x_low - 2 * bed_.max_diameter());
   std::vector<Growing> still;
   for (Growing g : growing_) {
     const auto it = at.find(g.id);
     if (it == at.end()) continue;  // removed at the rear before it was grown
     const std::size_t i = it->second;
     const Vec3 c = q.x[i];
-    double room = std::min({half_width - std::abs(c.y()), c.z(), x_max_ - c.x()});
-    for (std::size_t j : near)
-      if (j != i) room = std::min(room, (q.x[j] - c).norm() - q.radius[j]);
+    // the grains around it, not itself
+    const auto self = std::find(near.begin(), near.end(), i);
+    const double room = clearance(q, self + (self != near.end()), near.end(),
+                                  c, clearance(q, near.begin(), self, c, wall_room(c, x_max_)));
     const double r0 = q.radius[i];
     const double r = std::max(r0, std::min({g.radius, r0 + kGrowth * g.radius, room + kGrowthOverlap * g.radius}));
-    if (r > r0) {
-      const double m = mass_of(r);
-      q.radius[i] = r;
-      q.mass[i] = m;
-      q.inertia[i] = 0.4 * m * r * r;
-    }
+    if (r > r0) set_radius(i, r);
     if (r >= g.radius) continue;
     if (++g.calls >= kMaxGrowthCalls) {  // caged for good: it stays at the size it reached
       ++stalled_;
@@ -272,10 +286,7 @@ int BedWindow::follow(double x) {
     // neighbours and grows back to its own over the next calls (grow()); leaving such grains out
     // made each seam a loose layer (a solid fraction of 0.45 against 0.55 in the half slab behind
     // it), the ground ahead of a wheel some 13 % looser than the bed it continues.
-    std::vector<std::size_t> near;
-    const double reach = front_ - 2 * bed_.max_diameter();
-    for (std::size_t k = 0; k < p.size(); ++k)
-      if (p.x[k].x() > reach) near.push_back(k);
+    const std::vector<std::size_t> near = grains_beyond(p, front_ - 2 * bed_.max_diameter());
     struct Placed {
       std::size_t k;  // template grain
       Vec3 c;         // where it goes
@@ -286,11 +297,9 @@ int BedWindow::follow(double x) {
     const auto min_radius = [&](std::size_t k) { return std::max(kMinShrink * tr_[k], 0.5 * tr_min_); };
     for (std::size_t k = 0; k < tx_.size(); ++k) {
       const Vec3 c = tx_[k] + Vec3(front_, 0, 0);
-      double clearance = tr_[k];
-      if (c.x() - tr_[k] < wall_before)
-        for (std::size_t j : near) clearance = std::min(clearance, (p.x[j] - c).norm() - p.radius[j]);
-      if (clearance >= min_radius(k))
-        keep.push_back(Placed{k, c, clearance < tr_[k] ? clearance * (1 - 1e-9) : tr_[k]});
+      const double room = c.x() - tr_[k] < wall_before ? clearance(p, near.begin(), near.end(), c, tr_[k]) : tr_[k];
+      if (room >= min_radius(k))
+        keep.push_back(Placed{k, c, room < tr_[k] ? room * (1 - 1e-9) : tr_[k]});
       else
         misfits.push_back(k);
     }
@@ -299,7 +308,7 @@ int BedWindow::follow(double x) {
     // (at their template's radius, to which the shrunk ones grow back) by at least its smallest
     // radius, and the walls (floor, sides, front) by its whole radius, and goes in there: left out, it would be a
     // hole in the seam (a few per cent of a slab's grains).
-    const double half_width = 0.5 * bed_.description().width, wall_after = front_ + slab_ + protrusion_;
+    const double wall_after = front_ + slab_ + protrusion_;
     std::size_t relocated = 0;
     for (std::size_t k : misfits) {
       const Vec3 c0 = tx_[k] + Vec3(front_, 0, 0);
@@ -312,13 +321,12 @@ int BedWindow::follow(double x) {
               if (dx == 0 && dy == 0 && dz == 0) continue;
               const Vec3 c = c0 + Vec3(dx, dy, dz).normalized() * (0.25 * step * tr_[k]);
               // the walls clear of its full radius: it grows back to it, and a wall does not give way
-              if (std::min({half_width - std::abs(c.y()), c.z(), wall_after - c.x()}) < tr_[k]) continue;
-              double clearance = tr_[k];
-              for (std::size_t j : near) clearance = std::min(clearance, (p.x[j] - c).norm() - p.radius[j]);
+              if (wall_room(c, wall_after) < tr_[k]) continue;
+              double room = clearance(p, near.begin(), near.end(), c, tr_[k]);
               // against the size the copy's grains grow back to, not the size they go in at
-              for (const Placed& o : keep) clearance = std::min(clearance, (o.c - c).norm() - tr_[o.k]);
-              if (clearance >= min_radius(k) && clearance > best) {
-                best = clearance;
+              for (const Placed& o : keep) room = std::min(room, (o.c - c).norm() - tr_[o.k]);
+              if (room >= min_radius(k) && room > best) {
+                best = room;
                 best_c = c;
               }
             }
@@ -333,9 +341,7 @@ int BedWindow::follow(double x) {
       q.w[std::size_t(i)] = tw_[o.k];
       q.id[std::size_t(i)] = next_id_;
       if (o.r < tr_[o.k]) {
-        const double m = mass_of(o.r);
-        q.mass[std::size_t(i)] = m;
-        q.inertia[std::size_t(i)] = 0.4 * m * o.r * o.r;
+        set_radius(std::size_t(i), o.r);
         growing_.push_back(Growing{next_id_, tr_[o.k]});
         ++shrunk_;
       }

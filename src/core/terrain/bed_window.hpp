@@ -111,7 +111,11 @@ class BedWindow {
   std::vector<Growing> growing_;
   double surveyed_to_ = 0;  // m: survey() has measured the laid-down cells before this x
   void grow();  // one growth step of the grains inserted smaller
-  double mass_of(double r) const;  // kg, of an inserted grain of radius r
+  // Particle i at radius r, with the mass of a grain of that radius but at least the template's
+  // smallest grain's (bed_window.cpp says why), and the inertia of that mass at r.
+  void set_radius(std::size_t i, double r);
+  // How far a grain centred at c is from the side walls, the floor and a front wall at front_wall.
+  double wall_room(const Vec3& c, double front_wall) const;
 };
 
 }  // namespace regolith
