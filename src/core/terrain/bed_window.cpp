@@ -24,9 +24,9 @@ constexpr double kGrowth = 0.02;
 constexpr double kGrowthOverlap = 0.02;
 constexpr int kMaxGrowthCalls = 200;
 // A template grain whose rear-face clearance is below this fraction of its radius, or below half
-// the template's smallest radius, is left out: its centre sits in a grain already there. (The
-// second bound keeps the inserted grains' critical time step above twice the bed's time step,
-// which is a fifth of the smallest prepared grain's.)
+// the template's smallest radius, does not go in where its template sat: it is moved to the
+// nearest place where it clears that much, or left out where none lies within its radius. (A
+// grain inserted below the template's smallest radius carries that grain's mass: set_radius.)
 constexpr double kMinShrink = 0.35;
 
 namespace {

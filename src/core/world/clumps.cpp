@@ -295,23 +295,21 @@ ClumpTemplate ClumpTemplate::from_yaml(const YAML::Node& n, const std::string& w
   return from_spheres(n["name"] ? n["name"].as<std::string>() : "clump", c, r, res);
 }
 
-ClumpTemplate ClumpTemplate::load(const std::string& path) {
-  YAML::Node n;
+namespace {
+// A clump or mix file's YAML; std::invalid_argument naming the file when it does not parse.
+YAML::Node load_clump_file(const std::string& path) {
   try {
-    n = YAML::LoadFile(path);
+    return YAML::LoadFile(path);
   } catch (const YAML::Exception& e) {
     throw std::invalid_argument("clump file " + path + ": " + e.what());
   }
-  return from_yaml(n, path);
 }
+}  // namespace
+
+ClumpTemplate ClumpTemplate::load(const std::string& path) { return from_yaml(load_clump_file(path), path); }
 
 ClumpMix ClumpMix::load(const std::string& path) {
-  YAML::Node n;
-  try {
-    n = YAML::LoadFile(path);
-  } catch (const YAML::Exception& e) {
-    throw std::invalid_argument("clump file " + path + ": " + e.what());
-  }
+  const YAML::Node n = load_clump_file(path);
   ClumpMix mix;
   if (!n.IsMap() || !n["classes"]) {  // a single template
     mix.templates.push_back(ClumpTemplate::from_yaml(n, path));
