@@ -130,6 +130,11 @@ TEST(ClumpFusedPass, SortingKeepsIdsMembershipAndHistory) {
   ASSERT_TRUE(moved_index);
   const ClumpSet& sa = clumps_of(ca);
   const ClumpSet& sb = clumps_of(cb);
+  // the sort moved bodies past each other (so the set's own per-body storage, kept in row order,
+  // was permuted and every call below goes through its body -> slot map)
+  bool bodies_reordered = false;
+  for (std::size_t k = 1; k < sb.bodies(); ++k) bodies_reordered = bodies_reordered || sb.members(k)[0] < sb.members(k - 1)[0];
+  EXPECT_TRUE(bodies_reordered);
   for (std::size_t k = 0; k < sb.bodies(); ++k) {
     const std::vector<std::size_t> m = sb.members(k);
     ASSERT_EQ(m.size(), ids0[k].size());

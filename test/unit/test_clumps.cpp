@@ -449,6 +449,37 @@ TEST(ClumpDynamics, FreeRotationIsExactForASphericalTop) {
   EXPECT_LT((q * pi - L).norm(), 1e-15);
 }
 
+// free_rotation's sines and cosines are short polynomials chosen by the angle; against the same
+// splitting written with the library's sin and cos (Eigen's AngleAxis) over turns from 1e-9 rad
+// to 1.5 rad per piece (both polynomials and the library's functions), an asymmetric body.
+TEST(ClumpDynamics, FreeRotationAgreesWithLibraryRotationsAtEveryAngle) {
+  const Vec3 I(1.0, 1.7, 2.9);
+  const Quat q0 = Quat(Eigen::AngleAxisd(0.9, Vec3(0.2, -0.7, 0.4).normalized()));
+  const Vec3 pi0(0.31, -0.52, 0.77);
+  for (double dt = 1e-9; dt < 4.0; dt *= 1.3) {  // (steps fine enough to sample each range near its top)
+    Quat q = q0;
+    Vec3 pi = pi0;
+    free_rotation(q, pi, I, dt);
+    // the reference: each piece an exact rotation about its axis, in the same order
+    Quat r = q0;
+    Vec3 p = pi0;
+    auto turn = [&](int k, double tau) {
+      const double th = p[k] * (1 / I[k] - 1 / I[1]) * tau;
+      const Vec3 e = Vec3::Unit(k);
+      r = r * Quat(Eigen::AngleAxisd(th, e));
+      p = Eigen::AngleAxisd(-th, e) * p;
+    };
+    turn(2, 0.5 * dt);
+    turn(0, dt);
+    turn(2, 0.5 * dt);
+    r = r * Quat(Eigen::AngleAxisd(p.norm() / I[1] * dt, p.normalized()));
+    if (r.w() * q.w() < 0) r.coeffs() = -r.coeffs();
+    EXPECT_LT((q.coeffs() - r.coeffs()).norm(), 2e-15) << "dt " << dt;
+    EXPECT_LT((pi - p).norm(), 2e-15 * p.norm()) << "dt " << dt;
+    EXPECT_NEAR(q.norm(), 1.0, 4e-16) << "dt " << dt;
+  }
+}
+
 // ------------------------------------------------------------------------------- shape classes
 namespace {
 void expect_inscribed(const ShapeModel& m, const char* what) {

@@ -25,22 +25,17 @@ class BodyDynamics {
   // at row order[k].
   virtual void reordered(const std::vector<std::uint32_t>& order) { (void)order; }
 
-  // Body by body, for the World's fused pass, which integrates a body where its sweep reaches
-  // the body's member rows. A body dynamics that offers it returns true from members_contiguous
-  // when the members of every body occupy consecutive particle rows in member order (the World
-  // then keeps them so when it sorts); first_half_body / second_half_body are then the per-body
-  // pieces of first_half / second_half (the same arithmetic: the same bits either way); row: the
-  // row of the body's first member (the others follow it).
+  // Rows at a time, for the World's fused pass, which integrates bodies where its sweep reaches
+  // their member rows. A body dynamics that offers it returns true from members_contiguous when
+  // the members of every body occupy consecutive particle rows in member order (the World then
+  // keeps them so when it sorts); first_half_rows / second_half_rows are then first_half /
+  // second_half for the bodies whose first (second: last) member row lies in [lo, hi), with the
+  // same arithmetic per body: the same bits either way.
   virtual bool members_contiguous(const Particles& p) { (void)p; return false; }
-  virtual void first_half_body(Particles& p, std::size_t b, std::size_t row, double dt) {
-    (void)p, (void)b, (void)row, (void)dt;
+  virtual void first_half_rows(Particles& p, long lo, long hi, double dt) { (void)p, (void)lo, (void)hi, (void)dt; }
+  virtual void second_half_rows(Particles& p, long lo, long hi, double dt, const Vec3& gravity) {
+    (void)p, (void)lo, (void)hi, (void)dt, (void)gravity;
   }
-  virtual void second_half_body(Particles& p, std::size_t b, std::size_t row, double dt, const Vec3& gravity) {
-    (void)p, (void)b, (void)row, (void)dt, (void)gravity;
-  }
-  // A hint that body b comes next: its state can be fetched into the cache ahead of use (the
-  // fused pass meets the bodies in the order of their rows, not of their indices).
-  virtual void prefetch_body(std::size_t b) const { (void)b; }
   // An upper bound on how far any member of body b moves in the next first_half (from the
   // state after second_half), so that the World can predict its neighbour-list rebuilds.
   virtual double travel_bound(std::size_t b, double dt) const {

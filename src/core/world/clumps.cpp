@@ -402,55 +402,88 @@ double ClumpTemplate::equivalent_diameter() const { return std::cbrt(6 * volume 
 
 // ------------------------------------------------------------------------------- rotation
 namespace {
-// sin x and cos x. A step turns a body by small angles, for which the Taylor polynomials are
-// exact to rounding (|x| <= 1/4: the first omitted terms are below 1e-24 relative) and several
-// times cheaper than the library's calls; larger angles take those.
-inline void sin_cos(double x, double& s, double& c) {
-  if (!(std::abs(x) <= 0.25)) {
-    s = std::sin(x);
+// sin x / x and cos x from y = x^2, as Taylor polynomials cut where the first omitted term is
+// below 1e-20 of the result (far below rounding): a step turns a body by a small angle, and the
+// short polynomial that is exact to rounding at the angles of a DEM step (|x| <= 1e-2) is what a
+// step should pay for (the library's sin and cos, or the long polynomial, cost several times
+// more). Up to |x| = 1/4 the long polynomial, past it the library's functions. Taking sin x / x
+// (not sin x) lets the rotation about L avoid |L| (a root and a division): its half angle
+// x = |pi| k enters only as x^2 and (sin x / x) k pi.
+[[gnu::always_inline]] inline void sinc_cos(double y, double& sx, double& c) {
+  if (y <= 1e-4) [[likely]] {  // |x| <= 1e-2: omitted y^4 / 362880 and y^4 / 40320 (<= 2.5e-21)
+    sx = 1 + y * (-1.0 / 6 + y * (1.0 / 120 + y * (-1.0 / 5040)));
+    c = 1 + y * (-0.5 + y * (1.0 / 24 + y * (-1.0 / 720)));
+  } else if (y <= 0.0625) {  // |x| <= 1/4: omitted terms below 1e-24
+    sx = 1 + y * (-1.0 / 6 + y * (1.0 / 120 + y * (-1.0 / 5040 + y * (1.0 / 362880 + y * (-1.0 / 39916800 +
+         y * (1.0 / 6227020800 + y * (-1.0 / 1307674368000)))))));
+    c = 1 + y * (-0.5 + y * (1.0 / 24 + y * (-1.0 / 720 + y * (1.0 / 40320 + y * (-1.0 / 3628800 +
+        y * (1.0 / 479001600 + y * (-1.0 / 87178291200 + y * (1.0 / 20922789888000))))))));
+  } else {
+    const double x = std::sqrt(y);
+    sx = std::sin(x) / x;
     c = std::cos(x);
-    return;
   }
-  const double y = x * x;
-  s = x * (1 + y * (-1.0 / 6 + y * (1.0 / 120 + y * (-1.0 / 5040 + y * (1.0 / 362880 + y * (-1.0 / 39916800 +
-      y * (1.0 / 6227020800 + y * (-1.0 / 1307674368000))))))));
-  c = 1 + y * (-0.5 + y * (1.0 / 24 + y * (-1.0 / 720 + y * (1.0 / 40320 + y * (-1.0 / 3628800 +
-      y * (1.0 / 479001600 + y * (-1.0 / 87178291200 + y * (1.0 / 20922789888000))))))));
 }
 }  // namespace
 
 void free_rotation(Quat& q, Vec3& pi, const Vec3& I, double dt) { free_rotation(q, pi, RotorCoeffs(I), dt); }
 
+namespace {
+// q = q (cos h + sin h e_k) for body axis k = 2 (z) or 0 (x), written out for the one non-zero
+// axis, and the body-frame vector (pa, pb) of the other two axes turned by -2h.
+template <int k>
+[[gnu::always_inline]] inline void turn_about_axis(double h, double& w, double& x, double& y, double& z, double& pa,
+                                                   double& pb) {
+  double sx, ch;
+  sinc_cos(h * h, sx, ch);
+  const double sh = sx * h;
+  double w1, x1, y1, z1;
+  if constexpr (k == 2) {
+    w1 = w * ch - z * sh, x1 = x * ch + y * sh, y1 = y * ch - x * sh, z1 = z * ch + w * sh;
+  } else {
+    w1 = w * ch - x * sh, x1 = x * ch + w * sh, y1 = y * ch + z * sh, z1 = z * ch - y * sh;
+  }
+  w = w1, x = x1, y = y1, z = z1;
+  const double c = ch * ch - sh * sh, s = 2 * sh * ch, a = pa, b = pb;
+  pa = c * a + s * b;
+  pb = -s * a + c * b;
+}
+}  // namespace
+
 void free_rotation(Quat& q, Vec3& pi, const RotorCoeffs& rc, double dt) {
   // H = |pi|^2 / (2 I1) + sum_{k=0,2} pi_k^2 (1/I_k - 1/I1) / 2. The first term is a Casimir: its
   // flow (a rotation about L at |L| / I1) commutes with the others and is applied whole; the two
   // remaining axis terms are split symmetrically. A symmetric top has one of them exactly zero,
-  // so its free motion is integrated exactly; so is a spherical one.
-  auto axis = [&](int k, double tau) {
-    // Exact rotation about body axis k: the body turns by th, body-frame vectors (pi) by -th.
-    const double th = pi[k] * (k == 0 ? rc.axis0 : rc.axis2) * tau;
-    if (th == 0) return;
-    const int a = (k + 1) % 3, b = (k + 2) % 3;
-    double sh, ch;  // of th / 2; cos th and sin th follow from them
-    sin_cos(0.5 * th, sh, ch);
-    Quat r(ch, 0, 0, 0);
-    r.vec()[k] = sh;
-    q = q * r;
-    const double c = ch * ch - sh * sh, s = 2 * sh * ch, pa = pi[a], pb = pi[b];
-    pi[a] = c * pa + s * pb;
-    pi[b] = -s * pa + c * pb;
-  };
-  axis(2, 0.5 * dt);
-  axis(0, dt);
-  axis(2, 0.5 * dt);
-  const double p = pi.norm();
-  if (p > 0) {  // about pi by p / Is dt (leaves pi unchanged)
-    double sh, ch;
-    sin_cos(0.5 * p * rc.inv_I[1] * dt, sh, ch);
-    const Vec3 u = (sh / p) * pi;
-    q = q * Quat(ch, u.x(), u.y(), u.z());
+  // so its free motion is integrated exactly; so is a spherical one. Each axis term is an exact
+  // rotation about its body axis: the body turns by th = pi_k (1/I_k - 1/I1) tau, body-frame
+  // vectors (pi) by -th.
+  double w = q.w(), x = q.x(), y = q.y(), z = q.z(), p0 = pi[0], p1 = pi[1], p2 = pi[2];
+  double h = 0.25 * dt * rc.axis2 * p2;  // th / 2 of the first half step about z
+  if (h != 0) turn_about_axis<2>(h, w, x, y, z, p0, p1);
+  h = 0.5 * dt * rc.axis0 * p0;
+  if (h != 0) turn_about_axis<0>(h, w, x, y, z, p1, p2);
+  h = 0.25 * dt * rc.axis2 * p2;
+  if (h != 0) turn_about_axis<2>(h, w, x, y, z, p0, p1);
+  // About pi by the angle |pi| dt / I1 (leaves pi unchanged): q = q (cos a + sin a pi / |pi|) with
+  // a = |pi| k, k = dt / (2 I1), and sin a / |pi| = (sin a / a) k.
+  const double k = 0.5 * rc.inv_I[1] * dt;
+  const double pp = p0 * p0 + p1 * p1 + p2 * p2;
+  if (pp > 0) {
+    double sx, ch;
+    sinc_cos(k * k * pp, sx, ch);
+    const double f = sx * k, ux = f * p0, uy = f * p1, uz = f * p2;
+    const double w1 = w * ch - x * ux - y * uy - z * uz, x1 = w * ux + x * ch + y * uz - z * uy,
+                 y1 = w * uy - x * uz + y * ch + z * ux, z1 = w * uz + x * uy - y * ux + z * ch;
+    w = w1, x = x1, y = y1, z = z1;
   }
-  q.normalize();
+  pi = Vec3(p0, p1, p2);
+  // Back to unit length. Each piece above is a unit quaternion to rounding, so |q|^2 = 1 + e with
+  // e of a few ulps, and one Newton step for 1 / sqrt (1 - e / 2: error 3 e^2 / 8, below 1e-30) is
+  // the exact normalisation to rounding at the cost of three multiplications.
+  const double n2 = w * w + x * x + y * y + z * z;
+  const double e = n2 - 1;
+  const double r = std::abs(e) <= 1e-8 ? 1 - 0.5 * e : 1 / std::sqrt(n2);
+  q = Quat(w * r, x * r, y * r, z * r);
 }
 
 // ------------------------------------------------------------------------------- clump set
@@ -503,6 +536,8 @@ int ClumpSet::add(World& w, int ti, int material, const Vec3& x, const Quat& q_i
   body_.push_back(b);
   state_.push_back(s);
   fresh_.push_back(1);
+  slot_.push_back(std::uint32_t(bi));  // (a new body's slot is last: the next sort places it)
+  body_of_.push_back(std::uint32_t(bi));
   gravity_ = w.settings().gravity;
   return bi;
 }
@@ -522,7 +557,7 @@ void ClumpSet::remap(const Particles& p) {
   }
 }
 
-void ClumpSet::gather_body(const Particles& p, std::size_t bi, const Vec3& g, std::size_t row) {
+void ClumpSet::gather_body(const Particles& p, std::size_t bi, const Vec3& g, std::size_t row) {  // bi: a slot
   const Body& b = body_[bi];
   State& s = state_[bi];
   Vec3 F = b.mass * g, T = Vec3::Zero();
@@ -535,23 +570,52 @@ void ClumpSet::gather_body(const Particles& p, std::size_t bi, const Vec3& g, st
   s.torque = T;
 }
 
+namespace {
+// A body's rotation matrix R (of q, row-major) and angular velocity w = R (I^-1 (R^T L)), written
+// out in scalars: Eigen's small fixed-size products spilled partial vectors to the stack and read
+// them back whole, a store-forwarding stall in the bodies' most frequent call (place).
+struct BodyFrame {
+  double r[9], w[3];
+  [[gnu::always_inline]] BodyFrame(const Quat& q, const Vec3& L, const Vec3& inv_I) {
+    const double qw = q.w(), qx = q.x(), qy = q.y(), qz = q.z();
+    const double tx = 2 * qx, ty = 2 * qy, tz = 2 * qz;
+    const double twx = tx * qw, twy = ty * qw, twz = tz * qw, txx = tx * qx, txy = ty * qx, txz = tz * qx,
+                 tyy = ty * qy, tyz = tz * qy, tzz = tz * qz;
+    r[0] = 1 - (tyy + tzz), r[1] = txy - twz, r[2] = txz + twy;
+    r[3] = txy + twz, r[4] = 1 - (txx + tzz), r[5] = tyz - twx;
+    r[6] = txz - twy, r[7] = tyz + twx, r[8] = 1 - (txx + tyy);
+    const double L0 = L.x(), L1 = L.y(), L2 = L.z();
+    const double c0 = (r[0] * L0 + r[3] * L1 + r[6] * L2) * inv_I[0];
+    const double c1 = (r[1] * L0 + r[4] * L1 + r[7] * L2) * inv_I[1];
+    const double c2 = (r[2] * L0 + r[5] * L1 + r[8] * L2) * inv_I[2];
+    w[0] = r[0] * c0 + r[1] * c1 + r[2] * c2;
+    w[1] = r[3] * c0 + r[4] * c1 + r[5] * c2;
+    w[2] = r[6] * c0 + r[7] * c1 + r[8] * c2;
+  }
+};
+}  // namespace
+
 void ClumpSet::place(Particles& p, std::size_t bi, bool positions, std::size_t row) const {
   const Body& b = body_[bi];
   const State& s = state_[bi];
-  const Mat3 R = s.q.toRotationMatrix();
-  const Vec3 w = R * (R.transpose() * s.L).cwiseProduct(b.rotor.inv_I);
+  const BodyFrame f(s.q, s.L, b.rotor.inv_I);
+  const double* const r = f.r;
+  const double w0 = f.w[0], w1 = f.w[1], w2 = f.w[2];
+  const double x0 = s.x.x(), x1 = s.x.y(), x2 = s.x.z(), v0 = s.v.x(), v1 = s.v.y(), v2 = s.v.z();
   // (the template's offsets: a few templates stay in cache)
   const Vec3* const offsets = templates_[std::size_t(b.tmpl)].offsets.data();
-  for (std::size_t k = b.first; k < b.first + b.count; ++k) {
-    const std::size_t i = row == kIndexed ? index_[k] : row + (k - b.first);
-    const Vec3 r = R * offsets[k - b.first];
-    if (positions) p.x[i] = s.x + r;
-    p.v[i] = s.v + w.cross(r);
-    p.w[i] = w;
+  for (std::size_t k = 0; k < b.count; ++k) {
+    const std::size_t i = row == kIndexed ? index_[b.first + k] : row + k;
+    const double o0 = offsets[k].x(), o1 = offsets[k].y(), o2 = offsets[k].z();
+    const double a0 = r[0] * o0 + r[1] * o1 + r[2] * o2, a1 = r[3] * o0 + r[4] * o1 + r[5] * o2,
+                 a2 = r[6] * o0 + r[7] * o1 + r[8] * o2;
+    if (positions) p.x[i] = Vec3(x0 + a0, x1 + a1, x2 + a2);
+    p.v[i] = Vec3(v0 + (w1 * a2 - w2 * a1), v1 + (w2 * a0 - w0 * a2), v2 + (w0 * a1 - w1 * a0));
+    p.w[i] = Vec3(w0, w1, w2);
   }
 }
 
-void ClumpSet::first_half_body(Particles& p, std::size_t bi, std::size_t row, double dt) {
+void ClumpSet::first_motion(const Particles& p, std::size_t bi, std::size_t row, double dt) {
   if (fresh_[bi]) {
     // Added before initialise (or since the last step): its loads were never gathered.
     gather_body(p, bi, gravity_, row);
@@ -565,38 +629,89 @@ void ClumpSet::first_half_body(Particles& p, std::size_t bi, std::size_t row, do
   s.x += dt * s.v;
   Vec3 pi = s.q.conjugate() * s.L;
   free_rotation(s.q, pi, b.rotor, dt);  // L in space is unchanged by a free rotation
-  place(p, bi, true, row);
 }
 
-void ClumpSet::second_half_body(Particles& p, std::size_t bi, std::size_t row, double dt, const Vec3& g) {
+void ClumpSet::second_motion(const Particles& p, std::size_t bi, std::size_t row, double dt, const Vec3& g) {
   const double h = 0.5 * dt;
   gather_body(p, bi, g, row);
   fresh_[bi] = 0;
   State& s = state_[bi];
   s.v += (h / body_[bi].mass) * s.force;
   s.L += h * s.torque;
-  place(p, bi, false, row);
+}
+
+namespace {
+// Runs of up to kRun bodies: long enough for the core to overlap several bodies' rotations,
+// short enough that their states stay in L1 between the two loops.
+constexpr int kRun = 8;
+}  // namespace
+
+void ClumpSet::first_half_rows(Particles& p, long lo, long hi, double dt) {
+  const int* const body = p.body.data();
+  std::size_t slots[kRun], rows[kRun];
+  int m = 0;
+  auto flush = [&] {
+    for (int k = 0; k < m; ++k) first_motion(p, slots[k], rows[k], dt);
+    for (int k = 0; k < m; ++k) place(p, slots[k], true, rows[k]);
+    m = 0;
+  };
+  for (long i = lo; i < hi; ++i)
+    if (body[i] >= 0 && (i == 0 || body[i - 1] != body[i])) {  // a body's first row
+      slots[m] = slot_[std::size_t(body[i])];
+      rows[m] = std::size_t(i);
+      if (++m == kRun) flush();
+    }
+  flush();
+}
+
+void ClumpSet::second_half_rows(Particles& p, long lo, long hi, double dt, const Vec3& g) {
+  const int* const body = p.body.data();
+  const long n = long(p.size());
+  std::size_t slots[kRun], rows[kRun];
+  int m = 0;
+  auto flush = [&] {
+    for (int k = 0; k < m; ++k) second_motion(p, slots[k], rows[k], dt, g);
+    for (int k = 0; k < m; ++k) place(p, slots[k], false, rows[k]);
+    m = 0;
+  };
+  for (long e = lo; e < hi; ++e) {
+    const int b = body[e];
+    if (b < 0 || (e + 1 < n && body[e + 1] == b)) continue;  // not a body's last row
+    long first = e;
+    while (first > 0 && body[first - 1] == b) --first;
+    slots[m] = slot_[std::size_t(b)];
+    rows[m] = std::size_t(first);
+    if (++m == kRun) flush();
+  }
+  flush();
 }
 
 void ClumpSet::first_half(Particles& p, double dt) {
   remap(p);
   const long n = long(body_.size());
 #pragma omp parallel for num_threads(threads_) schedule(static) if (threads_ > 1)
-  for (long li = 0; li < n; ++li) first_half_body(p, std::size_t(li), kIndexed, dt);
+  for (long li = 0; li < n; ++li) {
+    first_motion(p, std::size_t(li), kIndexed, dt);
+    place(p, std::size_t(li), true);
+  }
 }
 
 void ClumpSet::second_half(Particles& p, double dt, const Vec3& g) {
   gravity_ = g;
   const long n = long(body_.size());
 #pragma omp parallel for num_threads(threads_) schedule(static) if (threads_ > 1)
-  for (long li = 0; li < n; ++li) second_half_body(p, std::size_t(li), kIndexed, dt, g);
+  for (long li = 0; li < n; ++li) {
+    second_motion(p, std::size_t(li), kIndexed, dt, g);
+    place(p, std::size_t(li), false);
+  }
 }
 
 // The next first half moves the centre by dt v' (v' = v + dt/2 F / m, the kicked velocity) and
 // turns the body by at most |L'| dt (|1/I_2 - 1/I_1| + |1/I_0 - 1/I_1| + 1/I_1), the sum of the
 // angles of free_rotation's pieces (|pi_k| <= |pi| = |L'|); a turn by theta moves a point at r
 // from the centre by at most theta |r|.
-double ClumpSet::travel_bound(std::size_t bi, double dt) const {
+double ClumpSet::travel_bound(std::size_t body, double dt) const {
+  const std::size_t bi = slot_[body];
   const State& s = state_[bi];
   const Body& b = body_[bi];
   const double h = 0.5 * dt;
@@ -607,20 +722,48 @@ double ClumpSet::travel_bound(std::size_t bi, double dt) const {
   return dt * (v.norm() + L.norm() * rate * reach_[std::size_t(b.tmpl)]);
 }
 
-void ClumpSet::prefetch_body(std::size_t bi) const {
-  const char* s = reinterpret_cast<const char*>(&state_[bi]);
-  const char* b = reinterpret_cast<const char*>(&body_[bi]);
-  for (std::size_t k = 0; k < sizeof(State); k += 64) __builtin_prefetch(s + k);
-  __builtin_prefetch(s + sizeof(State) - 1);
-  for (std::size_t k = 0; k < sizeof(Body); k += 64) __builtin_prefetch(b + k);
-  __builtin_prefetch(b + sizeof(Body) - 1);
-}
-
 void ClumpSet::reordered(const std::vector<std::uint32_t>& order) {
   std::vector<std::size_t> now(order.size());
   for (std::size_t k = 0; k < order.size(); ++k) now[order[k]] = k;
   for (std::size_t& i : index_)
     if (i < now.size()) i = now[i];  // (an index already stale stays so: remap finds it by id)
+  order_slots_by_row();
+}
+
+void ClumpSet::order_slots_by_row() {
+  const std::size_t n = body_.size();
+  std::vector<std::uint32_t> by(n);
+  for (std::size_t k = 0; k < n; ++k) by[k] = std::uint32_t(k);
+  std::stable_sort(by.begin(), by.end(),
+                   [&](std::uint32_t a, std::uint32_t b) { return index_[body_[a].first] < index_[body_[b].first]; });
+  bool identity = true;
+  for (std::size_t k = 0; k < n && identity; ++k) identity = by[k] == k;
+  if (identity) return;
+  std::vector<Body> body(n);
+  std::vector<State> state(n);
+  std::vector<char> fresh(n);
+  std::vector<std::size_t> index;
+  std::vector<std::uint64_t> id;
+  std::vector<std::uint32_t> body_of(n);
+  index.reserve(index_.size());
+  id.reserve(id_.size());
+  for (std::size_t t = 0; t < n; ++t) {
+    const std::size_t o = by[t];
+    body[t] = body_[o];
+    body[t].first = index.size();
+    index.insert(index.end(), index_.begin() + long(body_[o].first), index_.begin() + long(body_[o].first + body_[o].count));
+    id.insert(id.end(), id_.begin() + long(body_[o].first), id_.begin() + long(body_[o].first + body_[o].count));
+    state[t] = state_[o];
+    fresh[t] = fresh_[o];
+    body_of[t] = body_of_[o];
+    slot_[body_of[t]] = std::uint32_t(t);
+  }
+  body_.swap(body);
+  state_.swap(state);
+  fresh_.swap(fresh);
+  index_.swap(index);
+  id_.swap(id);
+  body_of_.swap(body_of);
 }
 
 bool ClumpSet::members_contiguous(const Particles& p) {
@@ -633,7 +776,8 @@ bool ClumpSet::members_contiguous(const Particles& p) {
 
 double ClumpSet::kinetic_energy() const {
   double e = 0;
-  for (std::size_t bi = 0; bi < body_.size(); ++bi) {
+  for (std::size_t b = 0; b < body_.size(); ++b) {  // summed in body order: the same bits in any slot order
+    const std::size_t bi = slot_[b];
     const State& s = state_[bi];
     const Vec3 pi = s.q.conjugate() * s.L;
     e += 0.5 * body_[bi].mass * s.v.squaredNorm() + 0.5 * pi.cwiseProduct(pi).cwiseQuotient(body_[bi].I).sum();
@@ -641,19 +785,25 @@ double ClumpSet::kinetic_energy() const {
   return e;
 }
 
-Vec3 ClumpSet::angular_velocity(std::size_t bi) const {
-  const State& s = state_.at(bi);
-  const Mat3 R = s.q.toRotationMatrix();
-  return R * (R.transpose() * s.L).cwiseProduct(body_[bi].rotor.inv_I);  // (as place() sets the members')
+std::vector<ClumpSet::State> ClumpSet::states() const {
+  std::vector<State> s(state_.size());
+  for (std::size_t b = 0; b < s.size(); ++b) s[b] = state_[slot_[b]];
+  return s;
+}
+
+Vec3 ClumpSet::angular_velocity(std::size_t b) const {
+  const std::size_t bi = slot(b);
+  const BodyFrame f(state_[bi].q, state_[bi].L, body_[bi].rotor.inv_I);  // (as place() sets the members')
+  return Vec3(f.w[0], f.w[1], f.w[2]);
 }
 
 Mat3 ClumpSet::inertia_space(std::size_t bi) const {
   const Mat3 R = rotation(bi);
-  return R * body_[bi].I.asDiagonal() * R.transpose();
+  return R * body_[slot(bi)].I.asDiagonal() * R.transpose();
 }
 
 std::vector<std::size_t> ClumpSet::members(std::size_t bi) const {
-  const Body& b = body_.at(bi);
+  const Body& b = body_[slot(bi)];
   return std::vector<std::size_t>(index_.begin() + long(b.first), index_.begin() + long(b.first + b.count));
 }
 
@@ -666,7 +816,7 @@ void ClumpSet::restore(const std::vector<State>& s, Particles& p) {
   if (s.size() != state_.size())
     throw std::invalid_argument("clumps.restore: " + std::to_string(s.size()) + " states for " +
                                 std::to_string(state_.size()) + " bodies");
-  state_ = s;
+  for (std::size_t b = 0; b < s.size(); ++b) state_[slot_[b]] = s[b];
   std::fill(fresh_.begin(), fresh_.end(), 0);  // the saved loads are the ones to kick with
   place_members(p);
 }

@@ -135,19 +135,18 @@ class ClumpSet : public BodyDynamics {
   std::size_t bodies() const override { return state_.size(); }
   void reordered(const std::vector<std::uint32_t>& order) override;
   bool members_contiguous(const Particles& p) override;
-  void first_half_body(Particles& p, std::size_t b, std::size_t row, double dt) override;
-  void second_half_body(Particles& p, std::size_t b, std::size_t row, double dt, const Vec3& gravity) override;
+  void first_half_rows(Particles& p, long lo, long hi, double dt) override;
+  void second_half_rows(Particles& p, long lo, long hi, double dt, const Vec3& gravity) override;
   double travel_bound(std::size_t b, double dt) const override;
-  void prefetch_body(std::size_t b) const override;
 
-  const State& state(std::size_t b) const { return state_.at(b); }
-  const std::vector<State>& states() const { return state_; }
+  const State& state(std::size_t b) const { return state_.at(slot(b)); }
+  std::vector<State> states() const;  // by body index
   // Restores states saved by states() on an identically built set and re-places the members.
   void restore(const std::vector<State>& s, Particles& p);
-  double mass(std::size_t b) const { return body_.at(b).mass; }
-  Vec3 principal_moments(std::size_t b) const { return body_.at(b).I; }  // kg m^2
-  int template_of(std::size_t b) const { return body_.at(b).tmpl; }
-  Mat3 rotation(std::size_t b) const { return state_.at(b).q.toRotationMatrix(); }
+  double mass(std::size_t b) const { return body_.at(slot(b)).mass; }
+  Vec3 principal_moments(std::size_t b) const { return body_.at(slot(b)).I; }  // kg m^2
+  int template_of(std::size_t b) const { return body_.at(slot(b)).tmpl; }
+  Mat3 rotation(std::size_t b) const { return state_.at(slot(b)).q.toRotationMatrix(); }
   Vec3 angular_velocity(std::size_t b) const;  // space frame
   Mat3 inertia_space(std::size_t b) const;     // about the centre of mass, space frame
   // Particle indices of a body's members (kept valid when World removes free spheres).
@@ -169,9 +168,21 @@ class ClumpSet : public BodyDynamics {
   };
   // row: the first member's row when the members are consecutive rows, kIndexed: from index_
   static constexpr std::size_t kIndexed = ~std::size_t(0);
-  void gather_body(const Particles& p, std::size_t b, const Vec3& g, std::size_t row = kIndexed);
+  // The per-body arrays (body_, state_, fresh_, the member runs of index_ and id_) are kept in
+  // slots, in the order of the bodies' first rows after each sort of the World, so that the
+  // fused pass, which meets the bodies in row order, reads their states in memory order rather
+  // than at random; a body's index (p.body, the public calls) maps to its slot. Per body the
+  // arithmetic does not depend on its slot: the same bits whatever the slot order.
+  std::size_t slot(std::size_t b) const { return slot_.at(b); }
+  // A body's half steps split in two: its motion (the loads gathered, kicks, drift, rotation)
+  // and the placing of its members, so that a run of bodies can do the first for all, then the
+  // second: the bodies' latency-bound rotations then overlap in the core.
+  void first_motion(const Particles& p, std::size_t s, std::size_t row, double dt);
+  void second_motion(const Particles& p, std::size_t s, std::size_t row, double dt, const Vec3& g);
+  void gather_body(const Particles& p, std::size_t s, const Vec3& g, std::size_t row = kIndexed);
   void remap(const Particles& p);
-  void place(Particles& p, std::size_t b, bool positions, std::size_t row = kIndexed) const;
+  void place(Particles& p, std::size_t s, bool positions, std::size_t row = kIndexed) const;
+  void order_slots_by_row();
 
   std::vector<ClumpTemplate> templates_;
   std::vector<double> reach_;            // per template: largest member offset from the centre of mass
@@ -181,6 +192,8 @@ class ClumpSet : public BodyDynamics {
   std::vector<std::uint64_t> id_;        // member particle ids (to follow renumbering)
   Vec3 gravity_ = Vec3::Zero();
   std::vector<char> fresh_;              // loads not gathered yet (added since the last step)
+  std::vector<std::uint32_t> slot_;      // body index -> slot
+  std::vector<std::uint32_t> body_of_;   // slot -> body index
   int threads_ = 1;
 };
 

@@ -920,12 +920,7 @@ inline void World::kick_rows(long lo, long hi, bool predict, int& flagged, int& 
 void World::start_bodies(long lo, long hi, int& moved, int& moved_inner) {
   const int* const body = p_.body.data();
   const double dt = dt_;
-  // the bodies' states first requested together, then used: their misses overlap
-  for (long i = lo; i < hi; ++i)
-    if (body[i] >= 0 && (i == 0 || body[i - 1] != body[i])) bodies_->prefetch_body(std::size_t(body[i]));
-  for (long i = lo; i < hi; ++i)
-    if (body[i] >= 0 && (i == 0 || body[i - 1] != body[i]))
-      bodies_->first_half_body(p_, std::size_t(body[i]), std::size_t(i), dt);
+  bodies_->first_half_rows(p_, lo, hi, dt);
   const std::vector<Vec3>& xb = nlist_.build_positions();
   const std::vector<Vec3>& xin = nlist_.inner_positions();
   const double lb2 = nlist_.rebuild_distance2(), li2 = nlist_.inner_rebuild_distance2();
@@ -949,14 +944,12 @@ void World::finish_bodies(long lo, long hi, bool second, bool predict, int& flag
   const std::vector<Vec3>& xb = nlist_.build_positions();
   const std::vector<Vec3>& xin = nlist_.inner_positions();
   const double lb = std::sqrt(nlist_.rebuild_distance2()), li = std::sqrt(nlist_.inner_rebuild_distance2());
-  for (long e = lo; e < hi; ++e)  // (as in start_bodies)
-    if (body[e] >= 0 && !(e + 1 < n && body[e + 1] == body[e])) bodies_->prefetch_body(std::size_t(body[e]));
+  if (second) bodies_->second_half_rows(p_, lo, hi, dt, settings_.gravity);
   for (long e = lo; e < hi; ++e) {
     const int bi = body[e];
     if (bi < 0 || (e + 1 < n && body[e + 1] == bi)) continue;  // not the last row of a body
     long first = e;
     while (first > 0 && body[first - 1] == bi) --first;
-    if (second) bodies_->second_half_body(p_, std::size_t(bi), std::size_t(first), dt, settings_.gravity);
     // |x' - x_list| <= |x - x_list| + travel: the next first half leaves both lists valid when
     // that stays within their rebuild distances (with room for the rounding of the placement)
     const double travel = predict ? bodies_->travel_bound(std::size_t(bi), dt) * (1 + 1e-6) + 1e-12 : 0;
