@@ -388,6 +388,24 @@ TEST(AorRun, TinyLiftedFunnelFollowsThePileTip) {
   EXPECT_LT(gap, 7.0);
 }
 
+// A lifted funnel stays a few grains above its pile's tip, so a clog there leaves its spill right
+// under the outlet: most grains held is the clog, wherever the tip is.
+TEST(AorRun, CloggingLiftedFunnelIsAFailureNotAnAngle) {
+  AorConfig c = tiny_cylinder(1.0, 0.8);
+  c.method = "funnel_lifted";
+  c.lift_gap_diameters = 2.5;  // the outlet starts 2.5 d50 above the plate: any spill's tip is close to it
+  c.particles = 400;
+  c.funnel_outlet_diameter = 0.0075;
+  c.funnel_top_diameter = 0.05;
+  c.funnel_cone_height = 0.03;
+  c.funnel_cylinder_height = 0.0;
+  c.max_time = 1.5;
+  const AorResult r = run_angle_of_repose(c);
+  std::printf("clogging lifted funnel: %s\n", r.error.c_str());
+  EXPECT_FALSE(r.ok) << "angle " << r.angle_deg;
+  EXPECT_NE(r.error.find("clogged"), std::string::npos) << r.error;
+}
+
 TEST(AorRun, TinyClumpPile) {
   const std::string tmpl = ::testing::TempDir() + "/aor_dimer.yaml";
   {

@@ -493,21 +493,31 @@ class Runner {
     o.axis_y_m = 0;
     o.plate_z_m = 0;
     o.d50_m = d50_;
-    if (x.empty()) throw std::runtime_error("measurement: no particles on the plate");
+    if (x.empty()) {
+      const std::size_t held = cylinder_ ? 0 : count_in_source();
+      if (held > 0)
+        throw std::runtime_error("the funnel clogged: all " + std::to_string(held) +
+                                 " particles left in the world stayed in it, none reached the plate (grains arched "
+                                 "over the outlet: widen geometry.funnel_outlet_diameter or lower the rolling/static "
+                                 "friction or the adhesion)");
+      throw std::runtime_error("measurement: no particles on the plate");
+    }
     if (!cylinder_) {
       // A funnel that kept most of its grains while the pile stays well below the outlet has
       // clogged (the grains arched over it): what lies on the plate is a spill, not a pile, and
       // an angle of it would mislead a calibration. (A pile that grew up to the outlet ends the
-      // ISO test legitimately and is measured.)
+      // ISO test legitimately and is measured; a lifted funnel rises ahead of its pile, so there
+      // most grains held is a clog wherever the tip is.)
       const std::size_t held = count_in_source();
       double tip = 0;
       for (const auto& c : x) tip = std::max(tip, c.z());
-      if (held > x.size() && tip < outlet_z_ - 3 * d50_)
+      if (held > x.size() && (tip < outlet_z_ - 3 * d50_ || c_.method == "funnel_lifted"))
         throw std::runtime_error("the funnel clogged: " + std::to_string(held) + " of " +
                                  std::to_string(held + x.size()) + " particles stayed in it while the pile tip is " +
                                  std::to_string((outlet_z_ - tip) / d50_).substr(0, 5) +
                                  " d50 below the outlet (grains arched over the outlet: widen "
-                                 "geometry.funnel_outlet_diameter or lower the rolling/static friction)");
+                                 "geometry.funnel_outlet_diameter or lower the rolling/static friction or the "
+                                 "adhesion)");
     }
     try {
       res_.measurement = measure_angle_of_repose(x, r, o);
