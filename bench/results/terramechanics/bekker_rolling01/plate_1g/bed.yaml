@@ -1,0 +1,13 @@
+bed: bedM_0.1/bed.yaml
+length_m: 0.14
+width_m: 0.14
+depth_m: 0.06
+gravity_m_s2: 9.81
+d50_m: 0.003
+particles: 47489
+porosity: 0.414641417794931
+bulk_density_kg_m3: 1697.5398883947
+surface_mean_m: 0.05897544604005615
+surface_std_m: 0.0016938367304659926
+preparation_seconds: 618.76807306
+material: bench/results/terramechanics/bekker_rolling01/fjs1_rolling01.yaml
