@@ -409,8 +409,10 @@ namespace {
 // more). Up to |x| = 1/4 the long polynomial, past it the library's functions. Taking sin x / x
 // (not sin x) lets the rotation about L avoid |L| (a root and a division): its half angle
 // x = |pi| k enters only as x^2 and (sin x / x) k pi.
+constexpr double kShortPolynomialLimit = 1e-4;  // y = x^2 up to which the short polynomial is exact
+
 [[gnu::always_inline]] inline void sinc_cos(double y, double& sx, double& c) {
-  if (y <= 1e-4) [[likely]] {  // |x| <= 1e-2: omitted y^4 / 362880 and y^4 / 40320 (<= 2.5e-21)
+  if (y <= kShortPolynomialLimit) [[likely]] {  // |x| <= 1e-2: omitted y^4 / 362880 and y^4 / 40320 (<= 2.5e-21)
     sx = 1 + y * (-1.0 / 6 + y * (1.0 / 120 + y * (-1.0 / 5040)));
     c = 1 + y * (-0.5 + y * (1.0 / 24 + y * (-1.0 / 720)));
   } else if (y <= 0.0625) {  // |x| <= 1/4: omitted terms below 1e-24
@@ -428,62 +430,115 @@ namespace {
 
 void free_rotation(Quat& q, Vec3& pi, const Vec3& I, double dt) { free_rotation(q, pi, RotorCoeffs(I), dt); }
 
+// The rotor pieces lane by lane over a run of kLanes bodies (RotorLanes, clumps.hpp), every lane
+// the same operations in the same order, so that the compiler can run the lanes in SIMD
+// registers and a body's result does not depend on the run it was in or its lane: the same bits
+// whichever loop (fused or plain) integrates it. The polynomial is chosen per lane: the short one
+// in the vector loop, the long one (or the library's functions) recomputed for the rare lanes
+// beyond it. A lane with no turn (h = 0: sin h = 0, cos h = 1 exactly) is left unchanged.
 namespace {
-// q = q (cos h + sin h e_k) for body axis k = 2 (z) or 0 (x), written out for the one non-zero
-// axis, and the body-frame vector (pa, pb) of the other two axes turned by -2h.
+// One exact turn about body axis k = 2 (z) or 0 (x) of each lane: q = q (cos h + sin h e_k),
+// written out for the one non-zero axis, and the other two axes' components of pi turned by -2h.
 template <int k>
-[[gnu::always_inline]] inline void turn_about_axis(double h, double& w, double& x, double& y, double& z, double& pa,
-                                                   double& pb) {
-  double sx, ch;
-  sinc_cos(h * h, sx, ch);
-  const double sh = sx * h;
-  double w1, x1, y1, z1;
-  if constexpr (k == 2) {
-    w1 = w * ch - z * sh, x1 = x * ch + y * sh, y1 = y * ch - x * sh, z1 = z * ch + w * sh;
-  } else {
-    w1 = w * ch - x * sh, x1 = x * ch + w * sh, y1 = y * ch + z * sh, z1 = z * ch - y * sh;
+[[gnu::always_inline]] inline void turn_lanes(RotorLanes& r, const double* h) {
+  constexpr int n = RotorLanes::kLanes;
+  double sx[n], ch[n];
+  bool beyond = false;
+#pragma omp simd reduction(|| : beyond)
+  for (int l = 0; l < n; ++l) {
+    const double y = h[l] * h[l];
+    sx[l] = 1 + y * (-1.0 / 6 + y * (1.0 / 120 + y * (-1.0 / 5040)));
+    ch[l] = 1 + y * (-0.5 + y * (1.0 / 24 + y * (-1.0 / 720)));
+    beyond = beyond || !(y <= kShortPolynomialLimit);
   }
-  w = w1, x = x1, y = y1, z = z1;
-  const double c = ch * ch - sh * sh, s = 2 * sh * ch, a = pa, b = pb;
-  pa = c * a + s * b;
-  pb = -s * a + c * b;
+  if (beyond)
+    for (int l = 0; l < n; ++l)
+      if (!(h[l] * h[l] <= kShortPolynomialLimit)) sinc_cos(h[l] * h[l], sx[l], ch[l]);
+  double* const pa = k == 2 ? r.p0 : r.p1;
+  double* const pb = k == 2 ? r.p1 : r.p2;
+#pragma omp simd
+  for (int l = 0; l < n; ++l) {
+    const double sh = sx[l] * h[l], c0 = ch[l];
+    const double w = r.w[l], x = r.x[l], y = r.y[l], z = r.z[l];
+    if constexpr (k == 2) {
+      r.w[l] = w * c0 - z * sh, r.x[l] = x * c0 + y * sh, r.y[l] = y * c0 - x * sh, r.z[l] = z * c0 + w * sh;
+    } else {
+      r.w[l] = w * c0 - x * sh, r.x[l] = x * c0 + w * sh, r.y[l] = y * c0 + z * sh, r.z[l] = z * c0 - y * sh;
+    }
+    const double c = c0 * c0 - sh * sh, s2 = 2 * sh * c0, a = pa[l], b = pb[l];
+    pa[l] = c * a + s2 * b;
+    pb[l] = -s2 * a + c * b;
+  }
 }
 }  // namespace
 
-void free_rotation(Quat& q, Vec3& pi, const RotorCoeffs& rc, double dt) {
+void RotorLanes::rotate(double dt) {
   // H = |pi|^2 / (2 I1) + sum_{k=0,2} pi_k^2 (1/I_k - 1/I1) / 2. The first term is a Casimir: its
   // flow (a rotation about L at |L| / I1) commutes with the others and is applied whole; the two
   // remaining axis terms are split symmetrically. A symmetric top has one of them exactly zero,
   // so its free motion is integrated exactly; so is a spherical one. Each axis term is an exact
   // rotation about its body axis: the body turns by th = pi_k (1/I_k - 1/I1) tau, body-frame
-  // vectors (pi) by -th.
-  double w = q.w(), x = q.x(), y = q.y(), z = q.z(), p0 = pi[0], p1 = pi[1], p2 = pi[2];
-  double h = 0.25 * dt * rc.axis2 * p2;  // th / 2 of the first half step about z
-  if (h != 0) turn_about_axis<2>(h, w, x, y, z, p0, p1);
-  h = 0.5 * dt * rc.axis0 * p0;
-  if (h != 0) turn_about_axis<0>(h, w, x, y, z, p1, p2);
-  h = 0.25 * dt * rc.axis2 * p2;
-  if (h != 0) turn_about_axis<2>(h, w, x, y, z, p0, p1);
+  // vectors (pi) by -th; h below is th / 2.
+  constexpr int n = kLanes;
+  double h[n];
+#pragma omp simd
+  for (int l = 0; l < n; ++l) h[l] = 0.25 * dt * axis2[l] * p2[l];
+  turn_lanes<2>(*this, h);
+#pragma omp simd
+  for (int l = 0; l < n; ++l) h[l] = 0.5 * dt * axis0[l] * p0[l];
+  turn_lanes<0>(*this, h);
+#pragma omp simd
+  for (int l = 0; l < n; ++l) h[l] = 0.25 * dt * axis2[l] * p2[l];
+  turn_lanes<2>(*this, h);
   // About pi by the angle |pi| dt / I1 (leaves pi unchanged): q = q (cos a + sin a pi / |pi|) with
-  // a = |pi| k, k = dt / (2 I1), and sin a / |pi| = (sin a / a) k.
-  const double k = 0.5 * rc.inv_I[1] * dt;
-  const double pp = p0 * p0 + p1 * p1 + p2 * p2;
-  if (pp > 0) {
-    double sx, ch;
-    sinc_cos(k * k * pp, sx, ch);
-    const double f = sx * k, ux = f * p0, uy = f * p1, uz = f * p2;
-    const double w1 = w * ch - x * ux - y * uy - z * uz, x1 = w * ux + x * ch + y * uz - z * uy,
-                 y1 = w * uy - x * uz + y * ch + z * ux, z1 = w * uz + x * uy - y * ux + z * ch;
-    w = w1, x = x1, y = y1, z = z1;
+  // a = |pi| k, k = dt / (2 I1), and sin a / |pi| = (sin a / a) k; then back to unit length. Each
+  // piece is a unit quaternion to rounding, so |q|^2 = 1 + e with e of a few ulps, and one Newton
+  // step for 1 / sqrt (1 - e / 2: error 3 e^2 / 8, below 1e-30) is the exact normalisation to
+  // rounding at the cost of three multiplications.
+  double sx[n], ch[n], kk[n];
+  bool beyond = false;
+#pragma omp simd reduction(|| : beyond)
+  for (int l = 0; l < n; ++l) {
+    kk[l] = 0.5 * inv_I1[l] * dt;
+    const double y = kk[l] * kk[l] * (p0[l] * p0[l] + p1[l] * p1[l] + p2[l] * p2[l]);
+    sx[l] = 1 + y * (-1.0 / 6 + y * (1.0 / 120 + y * (-1.0 / 5040)));
+    ch[l] = 1 + y * (-0.5 + y * (1.0 / 24 + y * (-1.0 / 720)));
+    beyond = beyond || !(y <= kShortPolynomialLimit);
   }
-  pi = Vec3(p0, p1, p2);
-  // Back to unit length. Each piece above is a unit quaternion to rounding, so |q|^2 = 1 + e with
-  // e of a few ulps, and one Newton step for 1 / sqrt (1 - e / 2: error 3 e^2 / 8, below 1e-30) is
-  // the exact normalisation to rounding at the cost of three multiplications.
-  const double n2 = w * w + x * x + y * y + z * z;
-  const double e = n2 - 1;
-  const double r = std::abs(e) <= 1e-8 ? 1 - 0.5 * e : 1 / std::sqrt(n2);
-  q = Quat(w * r, x * r, y * r, z * r);
+  if (beyond)
+    for (int l = 0; l < n; ++l) {
+      const double y = kk[l] * kk[l] * (p0[l] * p0[l] + p1[l] * p1[l] + p2[l] * p2[l]);
+      if (!(y <= kShortPolynomialLimit)) sinc_cos(y, sx[l], ch[l]);
+    }
+#pragma omp simd
+  for (int l = 0; l < n; ++l) {
+    const double f = sx[l] * kk[l], ux = f * p0[l], uy = f * p1[l], uz = f * p2[l], c = ch[l];
+    const double W = w[l], X = x[l], Y = y[l], Z = z[l];
+    const double w1 = W * c - X * ux - Y * uy - Z * uz, x1 = W * ux + X * c + Y * uz - Z * uy,
+                 y1 = W * uy - X * uz + Y * c + Z * ux, z1 = W * uz + X * uy - Y * ux + Z * c;
+    const double e = (w1 * w1 + x1 * x1 + y1 * y1 + z1 * z1) - 1;
+    const double r = std::abs(e) <= 1e-8 ? 1 - 0.5 * e : 1 / std::sqrt(1 + e);
+    w[l] = w1 * r, x[l] = x1 * r, y[l] = y1 * r, z[l] = z1 * r;
+  }
+}
+
+void RotorLanes::set(int l, const Quat& q, const Vec3& pi, const RotorCoeffs& c) {
+  w[l] = q.w(), x[l] = q.x(), y[l] = q.y(), z[l] = q.z();
+  p0[l] = pi.x(), p1[l] = pi.y(), p2[l] = pi.z();
+  axis0[l] = c.axis0, axis2[l] = c.axis2, inv_I1[l] = c.inv_I[1];
+}
+
+void RotorLanes::clear() {
+  for (int l = 0; l < kLanes; ++l) set(l, Quat::Identity(), Vec3::Zero(), RotorCoeffs());
+}
+
+void free_rotation(Quat& q, Vec3& pi, const RotorCoeffs& rc, double dt) {
+  RotorLanes r;
+  r.clear();
+  r.set(0, q, pi, rc);
+  r.rotate(dt);
+  q = r.quat(0);
+  pi = Vec3(r.p0[0], r.p1[0], r.p2[0]);
 }
 
 // ------------------------------------------------------------------------------- clump set
@@ -536,6 +591,7 @@ int ClumpSet::add(World& w, int ti, int material, const Vec3& x, const Quat& q_i
   body_.push_back(b);
   state_.push_back(s);
   fresh_.push_back(1);
+  travel_.push_back({std::numeric_limits<double>::quiet_NaN(), 0});
   slot_.push_back(std::uint32_t(bi));  // (a new body's slot is last: the next sort places it)
   body_of_.push_back(std::uint32_t(bi));
   gravity_ = w.settings().gravity;
@@ -615,7 +671,7 @@ void ClumpSet::place(Particles& p, std::size_t bi, bool positions, std::size_t r
   }
 }
 
-void ClumpSet::first_motion(const Particles& p, std::size_t bi, std::size_t row, double dt) {
+void ClumpSet::first_kick_drift(const Particles& p, std::size_t bi, std::size_t row, double dt) {
   if (fresh_[bi]) {
     // Added before initialise (or since the last step): its loads were never gathered.
     gather_body(p, bi, gravity_, row);
@@ -627,8 +683,21 @@ void ClumpSet::first_motion(const Particles& p, std::size_t bi, std::size_t row,
   s.v += (h / b.mass) * s.force;
   s.L += h * s.torque;
   s.x += dt * s.v;
-  Vec3 pi = s.q.conjugate() * s.L;
-  free_rotation(s.q, pi, b.rotor, dt);  // L in space is unchanged by a free rotation
+}
+
+void ClumpSet::first_half_run(Particles& p, const std::size_t* slots, const std::size_t* rows, int m, double dt) {
+  RotorLanes r;
+  if (m < RotorLanes::kLanes) r.clear();
+  for (int k = 0; k < m; ++k) {
+    first_kick_drift(p, slots[k], rows[k], dt);
+    const State& s = state_[slots[k]];
+    r.set(k, s.q, s.q.conjugate() * s.L, body_[slots[k]].rotor);
+  }
+  r.rotate(dt);  // L in space is unchanged by a free rotation
+  for (int k = 0; k < m; ++k) {
+    state_[slots[k]].q = r.quat(k);
+    place(p, slots[k], true, rows[k]);
+  }
 }
 
 void ClumpSet::second_motion(const Particles& p, std::size_t bi, std::size_t row, double dt, const Vec3& g) {
@@ -638,12 +707,13 @@ void ClumpSet::second_motion(const Particles& p, std::size_t bi, std::size_t row
   State& s = state_[bi];
   s.v += (h / body_[bi].mass) * s.force;
   s.L += h * s.torque;
+  travel_[bi] = {dt, travel_of(bi, dt)};  // while the state is at hand: the World asks for it next
 }
 
 namespace {
-// Runs of up to kRun bodies: long enough for the core to overlap several bodies' rotations,
-// short enough that their states stay in L1 between the two loops.
-constexpr int kRun = 8;
+// Runs of up to kRun bodies: the rotor's lanes (RotorLanes::kLanes); their states stay in L1
+// between the run's loops.
+constexpr int kRun = RotorLanes::kLanes;
 }  // namespace
 
 void ClumpSet::first_half_rows(Particles& p, long lo, long hi, double dt) {
@@ -651,8 +721,7 @@ void ClumpSet::first_half_rows(Particles& p, long lo, long hi, double dt) {
   std::size_t slots[kRun], rows[kRun];
   int m = 0;
   auto flush = [&] {
-    for (int k = 0; k < m; ++k) first_motion(p, slots[k], rows[k], dt);
-    for (int k = 0; k < m; ++k) place(p, slots[k], true, rows[k]);
+    if (m > 0) first_half_run(p, slots, rows, m, dt);
     m = 0;
   };
   for (long i = lo; i < hi; ++i)
@@ -689,10 +758,13 @@ void ClumpSet::second_half_rows(Particles& p, long lo, long hi, double dt, const
 void ClumpSet::first_half(Particles& p, double dt) {
   remap(p);
   const long n = long(body_.size());
+  const long runs = (n + kRun - 1) / kRun;
 #pragma omp parallel for num_threads(threads_) schedule(static) if (threads_ > 1)
-  for (long li = 0; li < n; ++li) {
-    first_motion(p, std::size_t(li), kIndexed, dt);
-    place(p, std::size_t(li), true);
+  for (long ri = 0; ri < runs; ++ri) {
+    std::size_t slots[kRun], rows[kRun];
+    const int m = int(std::min<long>(kRun, n - ri * kRun));
+    for (int k = 0; k < m; ++k) slots[k] = std::size_t(ri * kRun + k), rows[k] = kIndexed;
+    first_half_run(p, slots, rows, m, dt);
   }
 }
 
@@ -712,6 +784,11 @@ void ClumpSet::second_half(Particles& p, double dt, const Vec3& g) {
 // from the centre by at most theta |r|.
 double ClumpSet::travel_bound(std::size_t body, double dt) const {
   const std::size_t bi = slot_[body];
+  if (travel_[bi].dt == dt) return travel_[bi].bound;  // (second_motion's, the same arithmetic)
+  return travel_of(bi, dt);
+}
+
+double ClumpSet::travel_of(std::size_t bi, double dt) const {
   const State& s = state_[bi];
   const Body& b = body_[bi];
   const double h = 0.5 * dt;
@@ -742,6 +819,7 @@ void ClumpSet::order_slots_by_row() {
   std::vector<Body> body(n);
   std::vector<State> state(n);
   std::vector<char> fresh(n);
+  std::vector<Travel> travel(n);
   std::vector<std::size_t> index;
   std::vector<std::uint64_t> id;
   std::vector<std::uint32_t> body_of(n);
@@ -755,12 +833,14 @@ void ClumpSet::order_slots_by_row() {
     id.insert(id.end(), id_.begin() + long(body_[o].first), id_.begin() + long(body_[o].first + body_[o].count));
     state[t] = state_[o];
     fresh[t] = fresh_[o];
+    travel[t] = travel_[o];
     body_of[t] = body_of_[o];
     slot_[body_of[t]] = std::uint32_t(t);
   }
   body_.swap(body);
   state_.swap(state);
   fresh_.swap(fresh);
+  travel_.swap(travel);
   index_.swap(index);
   id_.swap(id);
   body_of_.swap(body_of);
@@ -818,6 +898,7 @@ void ClumpSet::restore(const std::vector<State>& s, Particles& p) {
                                 std::to_string(state_.size()) + " bodies");
   for (std::size_t b = 0; b < s.size(); ++b) state_[slot_[b]] = s[b];
   std::fill(fresh_.begin(), fresh_.end(), 0);  // the saved loads are the ones to kick with
+  std::fill(travel_.begin(), travel_.end(), Travel{std::numeric_limits<double>::quiet_NaN(), 0});
   place_members(p);
 }
 

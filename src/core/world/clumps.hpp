@@ -106,6 +106,19 @@ struct RotorCoeffs {
       : inv_I(1 / I[0], 1 / I[1], 1 / I[2]), axis0(1 / I[0] - 1 / I[1]), axis2(1 / I[2] - 1 / I[1]) {}
 };
 
+// The free rotations of a run of up to kLanes bodies, side by side (structure of arrays), so that
+// the lanes run in SIMD registers; a lane's result is that of free_rotation for its body alone.
+struct RotorLanes {
+  static constexpr int kLanes = 8;
+  double w[kLanes], x[kLanes], y[kLanes], z[kLanes];  // q, body -> space
+  double p0[kLanes], p1[kLanes], p2[kLanes];          // pi, the angular momentum in the body frame
+  double axis0[kLanes], axis2[kLanes], inv_I1[kLanes]; // of each body's RotorCoeffs
+  void set(int lane, const Quat& q, const Vec3& pi, const RotorCoeffs& c);
+  void clear();  // every lane a body at rest (it stays so)
+  Quat quat(int lane) const { return Quat(w[lane], x[lane], y[lane], z[lane]); }
+  void rotate(double dt);
+};
+
 class ClumpSet : public BodyDynamics {
  public:
   // Exact per-body state for checkpoints (force/torque: the loads of the last step, which the
@@ -177,7 +190,8 @@ class ClumpSet : public BodyDynamics {
   // A body's half steps split in two: its motion (the loads gathered, kicks, drift, rotation)
   // and the placing of its members, so that a run of bodies can do the first for all, then the
   // second: the bodies' latency-bound rotations then overlap in the core.
-  void first_motion(const Particles& p, std::size_t s, std::size_t row, double dt);
+  void first_kick_drift(const Particles& p, std::size_t s, std::size_t row, double dt);
+  void first_half_run(Particles& p, const std::size_t* slots, const std::size_t* rows, int m, double dt);
   void second_motion(const Particles& p, std::size_t s, std::size_t row, double dt, const Vec3& g);
   void gather_body(const Particles& p, std::size_t s, const Vec3& g, std::size_t row = kIndexed);
   void remap(const Particles& p);
@@ -192,6 +206,11 @@ class ClumpSet : public BodyDynamics {
   std::vector<std::uint64_t> id_;        // member particle ids (to follow renumbering)
   Vec3 gravity_ = Vec3::Zero();
   std::vector<char> fresh_;              // loads not gathered yet (added since the last step)
+  struct Travel {
+    double dt, bound;                    // travel_bound for that dt, from the last second half
+  };
+  std::vector<Travel> travel_;
+  double travel_of(std::size_t s, double dt) const;
   std::vector<std::uint32_t> slot_;      // body index -> slot
   std::vector<std::uint32_t> body_of_;   // slot -> body index
   int threads_ = 1;
