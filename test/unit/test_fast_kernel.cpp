@@ -768,3 +768,88 @@ TEST(EngineMachinery, OddHistoryIsTheTangentialAndRollingVectors) {
 }
 
 }  // namespace
+
+// World::reinitialise (used between steps when a bed window adds, removes or resizes grains)
+// rebuilds the lists and evaluates the forces with the contact springs as they are; initialise()
+// evaluates them as a step does and so advances every touching spring by one step's relative
+// motion. A sphere on a plane and a second one beside it, both pushed sideways and held by a
+// friction high enough that no contact slides (a sliding contact's spring is cut to the Coulomb
+// limit of the current normal force at every evaluation, which moves it either way): the
+// springs of the wall and pair contacts, mid-oscillation.
+TEST(WorldReinitialise, LeavesTheContactSpringsAsTheyAre) {
+  World w;
+  Material m;
+  m.name = "grain";
+  m.density = 2500;
+  m.youngs_modulus = 45e6;
+  m.poisson_ratio = 0.3;
+  w.materials().add(m);
+  Interaction x;
+  x.restitution = 0.3;
+  x.friction = 5.0;
+  w.materials().set_default_interaction(x);
+  ContactModelSpec spec;
+  spec.normal = "hertz";
+  spec.damping = "restitution";
+  spec.tangential = "mindlin_history";
+  spec.rolling = "none";
+  w.set_contact_model(spec);
+  w.settings().gravity = Vec3(0, 0, -9.81);
+  w.settings().threads = 1;
+  w.emplace_wall<PlaneWall>(Vec3(0, 0, 0), Vec3(0, 0, 1));
+  const double r = 1e-3;
+  w.add_sphere(Vec3(0, 0, r - 1e-6), r, 0, Vec3(0.002, 0, 0));
+  w.add_sphere(Vec3(2 * r - 2e-6, 0, r - 1e-6), r, 0, Vec3(0, 0.002, 0));
+  w.initialise();
+  w.run(5);
+  // every spring by its contact (particle ids and wall feature; a pair's history is antisymmetric,
+  // kept with the lower id first), whatever order the rebuilt lists hold them in
+  auto springs = [](const World& y) {
+    std::map<std::vector<long>, std::vector<double>> s;
+    const Particles& p = y.particles();
+    for (std::size_t i = 0; i < y.wall_history().size(); ++i)
+      for (const auto& c : y.wall_history()[i])
+        s[{long(p.id[i]), -1 - c.wall, c.feature}] = std::vector<double>(c.h.begin(), c.h.end());
+    const NeighborList& nl = y.neighbors();
+    const auto& off = nl.offsets();
+    for (std::size_t i = 0; i + 1 < off.size(); ++i)
+      for (std::uint32_t k = off[i]; k < off[i + 1]; ++k) {
+        long a = long(p.id[i]), b = long(p.id[nl.partners()[k]]);
+        std::vector<double> h(nl.history(k), nl.history(k) + nl.stride());
+        if (a > b) {
+          std::swap(a, b);
+          for (double& e : h) e = -e;
+        }
+        s[{a, b}] = h;
+      }
+    return s;
+  };
+  const auto before = springs(w);
+  int loaded = 0;
+  for (const auto& kv : before)
+    for (double v : kv.second) loaded += v != 0;
+  ASSERT_GE(loaded, 3) << "wall and pair springs are loaded";
+  // the largest change of a spring, relative to that spring's size (evaluating a spring again
+  // re-projects it on the tangent plane: rounding-level changes)
+  auto change = [&](const decltype(before)& now) {
+    double worst = 0;
+    for (const auto& kv : before) {
+      const auto it = now.find(kv.first);
+      if (it == now.end()) return 1e300;
+      double size = 0, d = 0;
+      for (std::size_t c = 0; c < kv.second.size(); ++c) {
+        size = std::max(size, std::abs(kv.second[c]));
+        d = std::max(d, std::abs(kv.second[c] - it->second[c]));
+      }
+      if (size > 0) worst = std::max(worst, d / size);
+    }
+    return worst;
+  };
+  w.reinitialise();
+  const double held = change(springs(w));
+  w.initialise();  // a step's evaluation: the springs move by a step of their relative motion
+  const double stepped = change(springs(w));
+  std::printf("largest relative change of a spring: reinitialise %.3g, initialise %.3g\n", held, stepped);
+  EXPECT_LT(held, 1e-12);
+  EXPECT_GT(stepped, 1e-4);
+}

@@ -249,7 +249,7 @@ void BedWindow::grow() {
     still.push_back(g);
   }
   growing_.swap(still);
-  w.initialise();  // the lists and per-particle stiffness for the new radii
+  w.reinitialise();  // the lists and per-particle stiffness for the new radii
 }
 
 bool BedWindow::survey(HeightMap& m) {
@@ -354,7 +354,7 @@ int BedWindow::follow(double x) {
     x_max_ = front_ + protrusion_;
     ++shifts_;
     ++moved;
-    w.initialise();  // lists for the new grains; the time step is the bed's fixed one
+    w.reinitialise();  // lists for the new grains; the time step is the bed's fixed one
   }
   return moved;
 }

@@ -101,8 +101,27 @@ void World::initialise() {
   initialised_ = true;
   refresh_packed();  // the first forces see the current velocities
   partition_builds_ = ~std::uint64_t(0);
-  compute_forces(false);
+  const double dt = dt_;
+  if (springs_held_) dt_ = 0;  // (the springs advance by the step times the relative velocity)
+  try {
+    compute_forces(false);
+  } catch (...) {
+    dt_ = dt;
+    throw;
+  }
+  dt_ = dt;
   for (auto& hook : hooks_) hook->add_forces(*this, 0.0);  // re-apply their state, no increment
+}
+
+void World::reinitialise() {
+  springs_held_ = true;
+  try {
+    initialise();
+  } catch (...) {
+    springs_held_ = false;
+    throw;
+  }
+  springs_held_ = false;
 }
 
 namespace {

@@ -110,6 +110,12 @@ class World {
   // Validates everything, derives the time step, builds neighbour lists and the first forces.
   // Throws std::invalid_argument naming the setting at fault.
   void initialise();
+  // The same between two steps of a running world whose grains were added, removed or resized
+  // (a recycled bed window), except that the forces of the new state are evaluated with the
+  // contact springs as they are: initialise() evaluates them as a step does, advancing every
+  // touching pair's tangential and rolling springs by one step of its relative motion, which
+  // mid-run would add that increment once more at each call.
+  void reinitialise();
   bool initialised() const { return initialised_; }
   void step();
   void run(std::uint64_t steps) { for (std::uint64_t k = 0; k < steps; ++k) step(); }
@@ -325,6 +331,7 @@ class World {
   long body_span_ = 0;  // largest member count of a body
   bool forces_preset_ = false;  // step() has set f = m g, t = 0, contacts = 0 for this evaluation
   bool initialised_ = false, need_k_lin_ = false;
+  bool springs_held_ = false;  // reinitialise(): the next force evaluation advances no spring
   // The last step's kick predicted the next drift's rebuild screens (valid while predicted_).
   bool predicted_ = false;
   int next_build_ = 1, next_inner_ = 1;
