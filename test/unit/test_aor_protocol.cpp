@@ -347,19 +347,27 @@ TEST(AorRun, TinyFunnelFormsAPileAndStopsOnKineticEnergy) {
   fs::remove_all(out);
 }
 
-// Grains that arch over a narrow outlet leave a spill on the plate, not a pile: the run must fail
-// with the reason instead of reporting the spill's angle (a calibration would fit it).
-TEST(AorRun, CloggingFunnelIsAFailureNotAnAngle) {
+namespace {
+// 400 grains of 3 mm, friction 1.0 and rolling friction 0.8, in a funnel with a 7.5 mm outlet
+// (2.5 d): they arch over it at once.
+AorConfig clogging_funnel(const std::string& method) {
   AorConfig c = tiny_cylinder(1.0, 0.8);
-  c.method = "funnel";
+  c.method = method;
   c.particles = 400;
-  c.funnel_outlet_diameter = 0.0075;  // 2.5 d: arches at once with this friction
+  c.funnel_outlet_diameter = 0.0075;
   c.funnel_top_diameter = 0.05;
   c.funnel_cone_height = 0.03;
   c.funnel_cylinder_height = 0.0;
   c.funnel_height = 0.04;
   c.max_time = 1.5;
-  const AorResult r = run_angle_of_repose(c);
+  return c;
+}
+}  // namespace
+
+// Grains that arch over a narrow outlet leave a spill on the plate, not a pile: the run must fail
+// with the reason instead of reporting the spill's angle (a calibration would fit it).
+TEST(AorRun, CloggingFunnelIsAFailureNotAnAngle) {
+  const AorResult r = run_angle_of_repose(clogging_funnel("funnel"));
   std::printf("clogging funnel: %s\n", r.error.c_str());
   EXPECT_FALSE(r.ok) << "angle " << r.angle_deg;
   EXPECT_GT(r.simulated_time, 0.0);
@@ -391,15 +399,8 @@ TEST(AorRun, TinyLiftedFunnelFollowsThePileTip) {
 // A lifted funnel stays a few grains above its pile's tip, so a clog there leaves its spill right
 // under the outlet: most grains held is the clog, wherever the tip is.
 TEST(AorRun, CloggingLiftedFunnelIsAFailureNotAnAngle) {
-  AorConfig c = tiny_cylinder(1.0, 0.8);
-  c.method = "funnel_lifted";
+  AorConfig c = clogging_funnel("funnel_lifted");
   c.lift_gap_diameters = 2.5;  // the outlet starts 2.5 d50 above the plate: any spill's tip is close to it
-  c.particles = 400;
-  c.funnel_outlet_diameter = 0.0075;
-  c.funnel_top_diameter = 0.05;
-  c.funnel_cone_height = 0.03;
-  c.funnel_cylinder_height = 0.0;
-  c.max_time = 1.5;
   const AorResult r = run_angle_of_repose(c);
   std::printf("clogging lifted funnel: %s\n", r.error.c_str());
   EXPECT_FALSE(r.ok) << "angle " << r.angle_deg;

@@ -778,25 +778,14 @@ TEST(EngineMachinery, OddHistoryIsTheTangentialAndRollingVectors) {
 // springs of the wall and pair contacts, mid-oscillation.
 TEST(WorldReinitialise, LeavesTheContactSpringsAsTheyAre) {
   World w;
-  Material m;
-  m.name = "grain";
-  m.density = 2500;
-  m.youngs_modulus = 45e6;
-  m.poisson_ratio = 0.3;
-  w.materials().add(m);
+  use_reference_law_on_floor(w);
   Interaction x;
   x.restitution = 0.3;
-  x.friction = 5.0;
+  x.friction = 5.0;  // no contact slides
+  x.rolling_friction = 0;  // (no rolling spring to hold)
   w.materials().set_default_interaction(x);
-  ContactModelSpec spec;
-  spec.normal = "hertz";
-  spec.damping = "restitution";
-  spec.tangential = "mindlin_history";
-  spec.rolling = "none";
-  w.set_contact_model(spec);
   w.settings().gravity = Vec3(0, 0, -9.81);
   w.settings().threads = 1;
-  w.emplace_wall<PlaneWall>(Vec3(0, 0, 0), Vec3(0, 0, 1));
   const double r = 1e-3;
   w.add_sphere(Vec3(0, 0, r - 1e-6), r, 0, Vec3(0.002, 0, 0));
   w.add_sphere(Vec3(2 * r - 2e-6, 0, r - 1e-6), r, 0, Vec3(0, 0.002, 0));
