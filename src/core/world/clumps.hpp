@@ -187,9 +187,10 @@ class ClumpSet : public BodyDynamics {
   // than at random; a body's index (p.body, the public calls) maps to its slot. Per body the
   // arithmetic does not depend on its slot: the same bits whatever the slot order.
   std::size_t slot(std::size_t b) const { return slot_.at(b); }
-  // A body's half steps split in two: its motion (the loads gathered, kicks, drift, rotation)
-  // and the placing of its members, so that a run of bodies can do the first for all, then the
-  // second: the bodies' latency-bound rotations then overlap in the core.
+  // The half steps of a run of up to RotorLanes::kLanes bodies (slots; rows: each one's first
+  // member row, or kIndexed), each in phases over the whole run: the first half kicks and drifts
+  // every body (first_kick_drift), rotates them side by side (RotorLanes), then places their
+  // members; the second half gathers and kicks every body (second_motion), then places.
   void first_kick_drift(const Particles& p, std::size_t s, std::size_t row, double dt);
   void first_half_run(Particles& p, const std::size_t* slots, const std::size_t* rows, int m, double dt);
   void second_motion(const Particles& p, std::size_t s, std::size_t row, double dt, const Vec3& g);
