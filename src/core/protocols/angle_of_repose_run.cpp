@@ -36,6 +36,11 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// What a clogged funnel's error tells the user to change.
+constexpr const char* kClogHint =
+    " (grains arched over the outlet: widen geometry.funnel_outlet_diameter or lower the rolling/static friction or "
+    "the adhesion)";
+
 enum class Phase { Settle, Discharge, Rest, Done };
 const char* phase_name(Phase p) {
   switch (p) {
@@ -497,9 +502,7 @@ class Runner {
       const std::size_t held = cylinder_ ? 0 : count_in_source();
       if (held > 0)
         throw std::runtime_error("the funnel clogged: all " + std::to_string(held) +
-                                 " particles left in the world stayed in it, none reached the plate (grains arched "
-                                 "over the outlet: widen geometry.funnel_outlet_diameter or lower the rolling/static "
-                                 "friction or the adhesion)");
+                                 " particles left in the world stayed in it, none reached the plate" + kClogHint);
       throw std::runtime_error("measurement: no particles on the plate");
     }
     if (!cylinder_) {
@@ -514,10 +517,8 @@ class Runner {
       if (held > x.size() && (tip < outlet_z_ - 3 * d50_ || c_.method == "funnel_lifted"))
         throw std::runtime_error("the funnel clogged: " + std::to_string(held) + " of " +
                                  std::to_string(held + x.size()) + " particles stayed in it while the pile tip is " +
-                                 std::to_string((outlet_z_ - tip) / d50_).substr(0, 5) +
-                                 " d50 below the outlet (grains arched over the outlet: widen "
-                                 "geometry.funnel_outlet_diameter or lower the rolling/static friction or the "
-                                 "adhesion)");
+                                 std::to_string((outlet_z_ - tip) / d50_).substr(0, 5) + " d50 below the outlet" +
+                                 kClogHint);
     }
     try {
       res_.measurement = measure_angle_of_repose(x, r, o);

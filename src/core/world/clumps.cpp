@@ -411,11 +411,15 @@ namespace {
 // x = |pi| k enters only as x^2 and (sin x / x) k pi.
 constexpr double kShortPolynomialLimit = 1e-4;  // y = x^2 up to which the short polynomial is exact
 
-[[gnu::always_inline]] inline void sinc_cos(double y, double& sx, double& c) {
-  if (y <= kShortPolynomialLimit) [[likely]] {  // |x| <= 1e-2: omitted y^4 / 362880 and y^4 / 40320 (<= 2.5e-21)
-    sx = 1 + y * (-1.0 / 6 + y * (1.0 / 120 + y * (-1.0 / 5040)));
-    c = 1 + y * (-0.5 + y * (1.0 / 24 + y * (-1.0 / 720)));
-  } else if (y <= 0.0625) {  // |x| <= 1/4: omitted terms below 1e-24
+// |x| <= 1e-2 (y <= kShortPolynomialLimit): omitted y^4 / 362880 and y^4 / 40320 (<= 2.5e-21)
+[[gnu::always_inline]] inline void short_sinc_cos(double y, double& sx, double& c) {
+  sx = 1 + y * (-1.0 / 6 + y * (1.0 / 120 + y * (-1.0 / 5040)));
+  c = 1 + y * (-0.5 + y * (1.0 / 24 + y * (-1.0 / 720)));
+}
+
+// beyond kShortPolynomialLimit
+inline void long_sinc_cos(double y, double& sx, double& c) {
+  if (y <= 0.0625) {  // |x| <= 1/4: omitted terms below 1e-24
     sx = 1 + y * (-1.0 / 6 + y * (1.0 / 120 + y * (-1.0 / 5040 + y * (1.0 / 362880 + y * (-1.0 / 39916800 +
          y * (1.0 / 6227020800 + y * (-1.0 / 1307674368000)))))));
     c = 1 + y * (-0.5 + y * (1.0 / 24 + y * (-1.0 / 720 + y * (1.0 / 40320 + y * (-1.0 / 3628800 +
@@ -437,23 +441,30 @@ void free_rotation(Quat& q, Vec3& pi, const Vec3& I, double dt) { free_rotation(
 // in the vector loop, the long one (or the library's functions) recomputed for the rare lanes
 // beyond it. A lane with no turn (h = 0: sin h = 0, cos h = 1 exactly) is left unchanged.
 namespace {
+// sin x / x and cos x of every lane from y = x^2: the short polynomial for all lanes (in SIMD),
+// then the long one for the lanes beyond it.
+[[gnu::always_inline]] inline void lanes_sinc_cos(const double* y, double* sx, double* ch) {
+  constexpr int n = RotorLanes::kLanes;
+  bool beyond = false;
+#pragma omp simd reduction(|| : beyond)
+  for (int l = 0; l < n; ++l) {
+    short_sinc_cos(y[l], sx[l], ch[l]);
+    beyond = beyond || !(y[l] <= kShortPolynomialLimit);
+  }
+  if (beyond)
+    for (int l = 0; l < n; ++l)
+      if (!(y[l] <= kShortPolynomialLimit)) long_sinc_cos(y[l], sx[l], ch[l]);
+}
+
 // One exact turn about body axis k = 2 (z) or 0 (x) of each lane: q = q (cos h + sin h e_k),
 // written out for the one non-zero axis, and the other two axes' components of pi turned by -2h.
 template <int k>
 [[gnu::always_inline]] inline void turn_lanes(RotorLanes& r, const double* h) {
   constexpr int n = RotorLanes::kLanes;
-  double sx[n], ch[n];
-  bool beyond = false;
-#pragma omp simd reduction(|| : beyond)
-  for (int l = 0; l < n; ++l) {
-    const double y = h[l] * h[l];
-    sx[l] = 1 + y * (-1.0 / 6 + y * (1.0 / 120 + y * (-1.0 / 5040)));
-    ch[l] = 1 + y * (-0.5 + y * (1.0 / 24 + y * (-1.0 / 720)));
-    beyond = beyond || !(y <= kShortPolynomialLimit);
-  }
-  if (beyond)
-    for (int l = 0; l < n; ++l)
-      if (!(h[l] * h[l] <= kShortPolynomialLimit)) sinc_cos(h[l] * h[l], sx[l], ch[l]);
+  double h2[n], sx[n], ch[n];
+#pragma omp simd
+  for (int l = 0; l < n; ++l) h2[l] = h[l] * h[l];
+  lanes_sinc_cos(h2, sx, ch);
   double* const pa = k == 2 ? r.p0 : r.p1;
   double* const pb = k == 2 ? r.p1 : r.p2;
 #pragma omp simd
@@ -495,21 +506,13 @@ void RotorLanes::rotate(double dt) {
   // piece is a unit quaternion to rounding, so |q|^2 = 1 + e with e of a few ulps, and one Newton
   // step for 1 / sqrt (1 - e / 2: error 3 e^2 / 8, below 1e-30) is the exact normalisation to
   // rounding at the cost of three multiplications.
-  double sx[n], ch[n], kk[n];
-  bool beyond = false;
-#pragma omp simd reduction(|| : beyond)
+  double a2[n], sx[n], ch[n], kk[n];  // (a2: the half angle squared; y is q's component)
+#pragma omp simd
   for (int l = 0; l < n; ++l) {
     kk[l] = 0.5 * inv_I1[l] * dt;
-    const double y = kk[l] * kk[l] * (p0[l] * p0[l] + p1[l] * p1[l] + p2[l] * p2[l]);
-    sx[l] = 1 + y * (-1.0 / 6 + y * (1.0 / 120 + y * (-1.0 / 5040)));
-    ch[l] = 1 + y * (-0.5 + y * (1.0 / 24 + y * (-1.0 / 720)));
-    beyond = beyond || !(y <= kShortPolynomialLimit);
+    a2[l] = kk[l] * kk[l] * (p0[l] * p0[l] + p1[l] * p1[l] + p2[l] * p2[l]);
   }
-  if (beyond)
-    for (int l = 0; l < n; ++l) {
-      const double y = kk[l] * kk[l] * (p0[l] * p0[l] + p1[l] * p1[l] + p2[l] * p2[l]);
-      if (!(y <= kShortPolynomialLimit)) sinc_cos(y, sx[l], ch[l]);
-    }
+  lanes_sinc_cos(a2, sx, ch);
 #pragma omp simd
   for (int l = 0; l < n; ++l) {
     const double f = sx[l] * kk[l], ux = f * p0[l], uy = f * p1[l], uz = f * p2[l], c = ch[l];
@@ -591,7 +594,7 @@ int ClumpSet::add(World& w, int ti, int material, const Vec3& x, const Quat& q_i
   body_.push_back(b);
   state_.push_back(s);
   fresh_.push_back(1);
-  travel_.push_back({std::numeric_limits<double>::quiet_NaN(), 0});
+  travel_.push_back(Travel{});
   slot_.push_back(std::uint32_t(bi));  // (a new body's slot is last: the next sort places it)
   body_of_.push_back(std::uint32_t(bi));
   gravity_ = w.settings().gravity;
@@ -898,7 +901,7 @@ void ClumpSet::restore(const std::vector<State>& s, Particles& p) {
                                 std::to_string(state_.size()) + " bodies");
   for (std::size_t b = 0; b < s.size(); ++b) state_[slot_[b]] = s[b];
   std::fill(fresh_.begin(), fresh_.end(), 0);  // the saved loads are the ones to kick with
-  std::fill(travel_.begin(), travel_.end(), Travel{std::numeric_limits<double>::quiet_NaN(), 0});
+  std::fill(travel_.begin(), travel_.end(), Travel{});
   place_members(p);
 }
 

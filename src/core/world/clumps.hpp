@@ -22,6 +22,7 @@
 // Members carry the clump's mass (and the mean principal moment as a representative inertia), so
 // contact damping sees the body's mass. The neighbour list skips pairs of one body.
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -207,8 +208,8 @@ class ClumpSet : public BodyDynamics {
   std::vector<std::uint64_t> id_;        // member particle ids (to follow renumbering)
   Vec3 gravity_ = Vec3::Zero();
   std::vector<char> fresh_;              // loads not gathered yet (added since the last step)
-  struct Travel {
-    double dt, bound;                    // travel_bound for that dt, from the last second half
+  struct Travel {                       // travel_bound for dt, from the last second half
+    double dt = std::numeric_limits<double>::quiet_NaN(), bound = 0;  // (none yet: matches no dt)
   };
   std::vector<Travel> travel_;
   double travel_of(std::size_t s, double dt) const;

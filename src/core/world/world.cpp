@@ -60,7 +60,11 @@ double World::critical_time_step() const {
   return t;
 }
 
-void World::initialise() {
+void World::initialise() { initialise(false); }
+
+void World::reinitialise() { initialise(true); }
+
+void World::initialise(bool hold_springs) {
   predicted_ = false;
   materials_.validate();
   model_ = ContactModel(spec_);
@@ -102,7 +106,7 @@ void World::initialise() {
   refresh_packed();  // the first forces see the current velocities
   partition_builds_ = ~std::uint64_t(0);
   const double dt = dt_;
-  if (springs_held_) dt_ = 0;  // (the springs advance by the step times the relative velocity)
+  if (hold_springs) dt_ = 0;  // (the springs advance by the step times the relative velocity)
   try {
     compute_forces(false);
   } catch (...) {
@@ -111,17 +115,6 @@ void World::initialise() {
   }
   dt_ = dt;
   for (auto& hook : hooks_) hook->add_forces(*this, 0.0);  // re-apply their state, no increment
-}
-
-void World::reinitialise() {
-  springs_held_ = true;
-  try {
-    initialise();
-  } catch (...) {
-    springs_held_ = false;
-    throw;
-  }
-  springs_held_ = false;
 }
 
 namespace {

@@ -331,7 +331,7 @@ class World {
   long body_span_ = 0;  // largest member count of a body
   bool forces_preset_ = false;  // step() has set f = m g, t = 0, contacts = 0 for this evaluation
   bool initialised_ = false, need_k_lin_ = false;
-  bool springs_held_ = false;  // reinitialise(): the next force evaluation advances no spring
+  void initialise(bool hold_springs);  // initialise (false), reinitialise (true)
   // The last step's kick predicted the next drift's rebuild screens (valid while predicted_).
   bool predicted_ = false;
   int next_build_ = 1, next_inner_ = 1;
