@@ -28,6 +28,14 @@ constexpr int kMaxGrowthCalls = 200;
 // nearest place where it clears that much, or left out where none lies within its radius. (A
 // grain inserted below the template's smallest radius carries that grain's mass: set_radius.)
 constexpr double kMinShrink = 0.35;
+// The template's grain volume per length is the prepared interior's within this fraction. Each
+// grain of a slab is a fifth of a per cent of it, so a bin's few hundred candidate cuts hold many
+// within it; at 1 % the choice by fit took cuts near 1 % light, and the laid-down ground was that
+// much looser than the bed it continues.
+constexpr double kTemplateVolumeTolerance = 0.0025;
+// A rear-face grain that does not fit where its template sat is tried at up to this many quarter
+// radii from there (nearest first).
+constexpr int kRelocationShells = 8;
 
 namespace {
 Wall& bed_wall(World& w, std::size_t bed_walls, const std::string& name) {
@@ -144,17 +152,18 @@ BedWindow::BedWindow(Bed& bed, double slab, double behind) : bed_(bed) {
     const auto at = [&](double x) { return std::size_t(first_at(p, by_x, x) - by_x.begin()); };
     return cum[at(b)] - cum[at(a)];
   };
-  // Of the cuts holding the interior's grain volume per length (within 1 %), the best fitting:
-  // choosing on the fit alone prefers cuts with sparse faces, a template some 5 % lighter than
-  // the ground it continues.
+  // Of the cuts holding the interior's grain volume per length (within kTemplateVolumeTolerance),
+  // the best fitting: choosing on the fit alone prefers cuts with sparse faces, a template some
+  // 5 % lighter than the ground it continues, and within a wider band it still takes the light
+  // end of it.
   const double mean = volume(lo, hi + slab_) * slab_ / (hi + slab_ - lo);
   const double step = std::max(0.05 * dmax, (hi - lo) / 2000);  // at most 2,001 candidates
   CutFit best;
-  double best_off = std::numeric_limits<double>::infinity();  // the closest volume, when none is within 1 %
+  double best_off = std::numeric_limits<double>::infinity();  // the closest volume, when none is within the tolerance
   bool any = false;
   for (int c = 0; lo + c * step <= hi + 1e-12; ++c) {
     const double a = lo + c * step, off = std::abs(volume(a, a + slab_) / mean - 1);
-    const bool within = off <= 0.01;
+    const bool within = off <= kTemplateVolumeTolerance;
     if (!within && (any || off >= best_off)) continue;
     const CutFit f = fit_cut(p, by_x, a, slab_, dmax, 0.5 * rmin, kMinShrink);
     if (within && (!any || f.better_than(best))) {
@@ -304,7 +313,7 @@ int BedWindow::follow(double x) {
         misfits.push_back(k);
     }
     // A grain whose centre would sit in one already there is moved to the nearest place around it
-    // (up to its own radius away) where it clears the old grains, the copy's grains placed so far
+    // (up to twice its radius away) where it clears the old grains, the copy's grains placed so far
     // (at their template's radius, to which the shrunk ones grow back) by at least its smallest
     // radius, and the walls (floor, sides, front) by its whole radius, and goes in there: left out, it would be a
     // hole in the seam (a few per cent of a slab's grains).
@@ -314,7 +323,7 @@ int BedWindow::follow(double x) {
       const Vec3 c0 = tx_[k] + Vec3(front_, 0, 0);
       double best = -1;
       Vec3 best_c = c0;
-      for (int step = 1; step <= 4 && best < 0; ++step)  // nearest shell first
+      for (int step = 1; step <= kRelocationShells && best < 0; ++step)  // nearest shell first
         for (int dx = -1; dx <= 1; ++dx)
           for (int dy = -1; dy <= 1; ++dy)
             for (int dz = -1; dz <= 1; ++dz) {

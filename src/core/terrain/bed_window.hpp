@@ -11,7 +11,7 @@
 //      interior of the bed as it was when the window was made (the grains whose centre lies in
 //      [a, a + slab), with their velocities), translated, and the front wall moves to just clear
 //      its front face. Of the interior cuts at least a grain diameter and a half from both end
-//      walls that hold the interior's grain volume per length within 1 %, the one whose rear face
+//      walls that hold the interior's grain volume per length within 0.25 %, the one whose rear face
 //      fits its own front face best (the fewest grains that would have to go in smaller, then the
 //      least overlap) is taken, so that the seams between copies are as close to a cut through
 //      the prepared packing as one slab allows. A grain of the
@@ -20,7 +20,7 @@
 //      to its own by 2 % per call of follow() as far as its neighbours make room (it never
 //      overlaps them or a wall by more than 2 % of its radius beyond what they do by themselves);
 //      one that would need less is moved to the nearest place within
-//      its radius where it fits (clear of the walls by its whole radius), else left out.
+//      twice its radius where it fits (clear of the walls by its whole radius), else left out.
 //      Make the window right after Bed::prepare, load or reset.
 // What this changes physically: the ground behind the rear wall is gone, so the rut and whatever
 // it would still push back are cut off `behind` metres behind the body (keep it longer than the
