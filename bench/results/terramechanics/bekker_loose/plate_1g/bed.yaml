@@ -1,0 +1,13 @@
+bed: OUT/bed/bed.yaml
+length_m: 0.14
+width_m: 0.14
+depth_m: 0.06
+gravity_m_s2: 9.81
+d50_m: 0.003
+particles: 45544
+porosity: 0.43861773009678207
+bulk_density_kg_m3: 1628.0085827193318
+surface_mean_m: 0.05888786665241931
+surface_std_m: 0.001726455808201332
+preparation_seconds: 398.711009626
+material: config/materials/fjs1_calibrated.yaml
