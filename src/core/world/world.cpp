@@ -723,22 +723,9 @@ void World::wall_forces_range(long lo, long hi, int tid, const WallPlaneScreen* 
   }
   // Each grain's history is its own heap block: fetch the one a few rows ahead, or every visit
   // waits on a miss (the loop's largest cost on a bed, whose floor layer all holds history).
-  // Two stages: the row twice as far ahead has its block's handle and its own rows of the grain
-  // arrays fetched, so that neither reading the handle kAhead on nor the grain itself waits.
   constexpr long kAhead = 8;
   for (long q = 0; q < count; ++q) {
     const std::size_t i = row ? std::size_t(row[q]) : std::size_t(lo + q);
-    if (q + 2 * kAhead < count) {
-      const std::size_t far = row ? std::size_t(row[q + 2 * kAhead]) : std::size_t(lo + q + 2 * kAhead);
-      __builtin_prefetch(&wall_hist_[far]);
-      __builtin_prefetch(&p_.x[far]);
-      __builtin_prefetch(&p_.radius[far]);
-      __builtin_prefetch(&p_.material[far]);
-      __builtin_prefetch(&kin.at(far));
-      __builtin_prefetch(&p_.f[far]);
-      __builtin_prefetch(&p_.t[far]);
-      __builtin_prefetch(&p_.contacts[far]);
-    }
     if (q + kAhead < count) {
       const auto& ahead = wall_hist_[row ? std::size_t(row[q + kAhead]) : std::size_t(lo + q + kAhead)];
       if (!ahead.empty()) __builtin_prefetch(ahead.data());
