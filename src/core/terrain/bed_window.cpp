@@ -25,7 +25,7 @@ constexpr double kGrowthOverlap = 0.02;
 constexpr int kMaxGrowthCalls = 200;
 // A template grain whose rear-face clearance is below this fraction of its radius, or below half
 // the template's smallest radius, does not go in where its template sat: it is moved to the
-// nearest place where it clears that much, or left out where none lies within its radius. (A
+// nearest place where it clears that much, or left out where none lies within twice its radius. (A
 // grain inserted below the template's smallest radius carries that grain's mass: set_radius.)
 constexpr double kMinShrink = 0.35;
 // The template's grain volume per length is the prepared interior's within this fraction. Each
