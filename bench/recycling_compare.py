@@ -21,6 +21,8 @@ def block_se(rows, t0, key, block_s=0.1):
         if t - start >= block_s:
             blocks.append(sum(cur) / len(cur))
             cur, start = [], t
+        if key not in r:
+            return float("nan")
         cur.append(float(r[key]))
     if len(blocks) < 3:
         return float("nan")
@@ -43,7 +45,11 @@ def main(out):
         if not r.get("ok"):
             print(f"{d}: failed: {r.get('failure') or r.get('error')}")
             continue
-        rows = list(csv.DictReader(open(y[:-5] + ".csv")))
+        # the run's full series, else the recording's (what the results folders keep: no load column)
+        series = y[:-5] + ".csv"
+        if not os.path.exists(series):
+            series = os.path.join(os.path.dirname(y), "recording_" + os.path.basename(y)[:-5] + ".csv")
+        rows = list(csv.DictReader(open(series)))
         t0 = r["window_s"][0]
         runs.setdefault(kind, {})[int(seed)] = {
             k: (r[k]["mean"], block_se(rows, t0, k)) for k, _, _ in QUANTITIES} | {
