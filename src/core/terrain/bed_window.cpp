@@ -30,8 +30,8 @@ constexpr int kMaxGrowthCalls = 200;
 constexpr double kMinShrink = 0.35;
 // The template's grain volume per length is the prepared interior's within this fraction. Each
 // grain of a slab is a fifth of a per cent of it, so a bin's few hundred candidate cuts hold many
-// within it; at 1 % the choice by fit took cuts near 1 % light, and the laid-down ground was that
-// much looser than the bed it continues.
+// within it; in a wider band the choice by fit takes cuts at its light end, and the laid-down
+// ground is that much looser than the bed it continues.
 constexpr double kTemplateVolumeTolerance = 0.0025;
 // A rear-face grain that does not fit where its template sat is tried at up to this many quarter
 // radii from there (nearest first).
