@@ -1,0 +1,13 @@
+bed: OUT/bed_h005/bed.yaml
+length_m: 0.14
+width_m: 0.14
+depth_m: 0.06
+gravity_m_s2: 9.81
+d50_m: 0.003
+particles: 45098
+porosity: 0.44357947506210815
+bulk_density_kg_m3: 1613.6195223198863
+surface_mean_m: 0.058772065862675985
+surface_std_m: 0.0019276387495080895
+preparation_seconds: 216.453744079
+material: config/materials/fjs1_calibrated.yaml
