@@ -12,6 +12,8 @@ QUANTITIES = [("drawbar_pull_n", "drawbar pull (N)", 1.0), ("driving_torque_nm",
 
 
 def block_se(rows, t0, key, block_s=0.1):
+    if not rows or key not in rows[0]:  # (a recording keeps no load column)
+        return float("nan")
     blocks, cur, start = [], [], None
     for r in rows:
         t = float(r["time_s"])
@@ -21,8 +23,6 @@ def block_se(rows, t0, key, block_s=0.1):
         if t - start >= block_s:
             blocks.append(sum(cur) / len(cur))
             cur, start = [], t
-        if key not in r:
-            return float("nan")
         cur.append(float(r[key]))
     if len(blocks) < 3:
         return float("nan")

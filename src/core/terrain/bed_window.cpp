@@ -154,8 +154,7 @@ BedWindow::BedWindow(Bed& bed, double slab, double behind) : bed_(bed) {
   };
   // Of the cuts holding the interior's grain volume per length (within kTemplateVolumeTolerance),
   // the best fitting: choosing on the fit alone prefers cuts with sparse faces, a template some
-  // 5 % lighter than the ground it continues, and within a wider band it still takes the light
-  // end of it.
+  // 5 % lighter than the ground it continues.
   const double mean = volume(lo, hi + slab_) * slab_ / (hi + slab_ - lo);
   const double step = std::max(0.05 * dmax, (hi - lo) / 2000);  // at most 2,001 candidates
   CutFit best;

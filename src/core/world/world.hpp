@@ -207,6 +207,7 @@ class World {
     predicted_ = false;
     return member;
   }
+  void initialise(bool hold_springs);  // initialise (false), reinitialise (true)
   // One force evaluation. kick: the second half kick follows in the same pass (and predicts the
   // next drift's rebuild screen). fused: the drift of this step is swept along too (step()).
   void compute_forces(bool kick, bool fused = false);
@@ -331,7 +332,6 @@ class World {
   long body_span_ = 0;  // largest member count of a body
   bool forces_preset_ = false;  // step() has set f = m g, t = 0, contacts = 0 for this evaluation
   bool initialised_ = false, need_k_lin_ = false;
-  void initialise(bool hold_springs);  // initialise (false), reinitialise (true)
   // The last step's kick predicted the next drift's rebuild screens (valid while predicted_).
   bool predicted_ = false;
   int next_build_ = 1, next_inner_ = 1;
