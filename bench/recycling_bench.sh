@@ -7,8 +7,9 @@
 #   bench/recycling_bench.sh OUT [SEEDS]      (default SEEDS "1 2 3"; two runs at a time, 1 thread each)
 #
 # Environment: BIN (default build/devel/lib/regolith), LANES (default 2), DRIVE (s of drive, default 3.5),
-# KINDS (default "plain window": which beds to run), WINDOW_LENGTH and BEHIND (m, the window's
-# bin length and the bed kept behind the wheel; defaults 0.14 and 0.045).
+# KINDS (default "plain window": which beds to run), WINDOW_LENGTH, BEHIND and SLAB (m, the window's
+# bin length, the bed kept behind the wheel and the slab moved per shift; defaults 0.14, 0.045 and
+# 0.014).
 set -euo pipefail
 out=${1:?usage: recycling_bench.sh OUT [SEEDS]}
 seeds=${2:-"1 2 3"}
@@ -28,7 +29,7 @@ wheel="--radius 0.015 --width 0.02 --wheel-mass 0.15 --mount-mass 0.15 --omega 8
 job() {  # SEED KIND
   local s=$1 kind=$2 dir="$out/${2}_seed$1" extra
   if [ "$kind" = plain ]; then extra="--set bin.length=0.42"; else
-    extra="--set bin.length=${WINDOW_LENGTH:-0.14} --set recycling.enabled=true --set recycling.slab=0.014 --set recycling.behind=${BEHIND:-0.045}"; fi
+    extra="--set bin.length=${WINDOW_LENGTH:-0.14} --set recycling.enabled=true --set recycling.slab=${SLAB:-0.014} --set recycling.behind=${BEHIND:-0.045}"; fi
   mkdir -p "$dir"
   echo "$B/regolith_bed $bed_common $extra --set seed=$s --out $dir/bed" > "$dir/commands.txt"
   echo "$B/regolith_wheel --bed $dir/bed/bed.yaml $wheel --out $dir" >> "$dir/commands.txt"
