@@ -278,13 +278,11 @@ TEST(DiscrepancyAor, RollingResistanceNamedAndRecovered) {
   ASSERT_TRUE(r.ok) << r.message;
   ASSERT_EQ(r.verdict, "rolling_resistance") << r.conclusion;
   EXPECT_NEAR(r.strength, truth, 0.25 * truth);
-  // The 3x asked of the analysis is NOT reached at this scale, and the assertion says what holds.
-  // Development runs (truth seed 3, noise 0.8 deg): rolling friction 0.25 -> fitted 0.264,
-  // held-out rms z 4.06 -> 2.18 (1.9x); 0.4 -> 0.461, 4.89 -> 1.99 (2.5x). The re-simulated
-  // winner is within 2.2 noise units everywhere; what limits the held-out error is the surrogate:
-  // every design point is one 500-grain pile (about 0.9 deg of packing scatter) and friction,
-  // which barely moves a sphere pile's angle, is fitted along with the strength.
-  EXPECT_GE(r.baseline_heldout_rms / r.after_heldout_rms, 2.0);
+  // Measured on this case (2026-12-25): held-out rms z 5.67 -> 1.03 (5.5x), fitted 0.466. With the
+  // surrogates scored as fitted, not anchored at their answers by re-runs there, the same runs
+  // gave 5.42 -> 2.06 (2.6x): each candidate's surrogate flattered its own answer by about a
+  // degree (every design point is one 500-grain pile, 0.9 deg of packing scatter).
+  EXPECT_GE(r.baseline_heldout_rms / r.after_heldout_rms, 3.0);
 }
 
 TEST(DiscrepancyAor, NullSetNothingMissing) {

@@ -204,6 +204,19 @@ class Pipeline {
   };
   Fit solve(const std::vector<ResponseModel>& models, const std::vector<bool>& have, std::size_t leave_out_j,
             bool leave_out) const;
+  // Shifts each item's model by a constant so that at `x` (free parameters, then the strengths of
+  // the model's mechanisms) it predicts `mean`, the mean of re-runs there over all packing seeds.
+  // Why: a fitted point is where that model's noisy surrogate predicts the measurements best, so
+  // there the surrogate leans toward them (an optimiser's curse; on angle-of-repose piles, whose
+  // angle hardly moves with friction, by about a degree, half the residual), and a chi-square or
+  // AIC taken from it understates the misfit that simulations at that point show. The baseline and
+  // every fitted candidate are anchored at their own answer by their own re-runs, so they are
+  // compared on what the simulations do there, not on how much each surrogate flatters itself.
+  void anchor(std::vector<ResponseModel>& models, const std::vector<bool>& have, const Eigen::VectorXd& x,
+              const std::vector<double>& mean) const;
+  std::vector<double> mean_of(const std::vector<std::size_t>& runs) const;  // per item, NaN: none
+  // z and chi-square of the models at a given point (solve() without the search)
+  Fit evaluate(const std::vector<ResponseModel>& models, const std::vector<bool>& have, const Fit& at) const;
   // LOCO: per item its held-out z
   std::vector<double> heldout(const std::vector<ResponseModel>& models, const std::vector<bool>& have) const;
   std::vector<ResidualRow> residual_rows(const std::vector<std::size_t>& runs) const;
@@ -228,7 +241,8 @@ class Pipeline {
   std::vector<ResponseModel> base_models_;
   std::vector<bool> base_have_;
   std::vector<std::size_t> base_runs_, resim_runs_;
-  std::vector<double> r0_;                 // surrogate residuals at theta0 (z)
+  std::vector<double> r0_;                 // residuals at theta0 (z) of the anchored surrogate
+  std::vector<double> r_fit_;              // ... and of the surrogate before it was anchored
   int inverse_dof_ = 0;
 };
 
@@ -385,6 +399,57 @@ Pipeline::Fit Pipeline::solve(const std::vector<ResponseModel>& models, const st
     if (!have[it]) continue;
     f.z[it] = (items_[it].meas - models[it].predict(f.point)) / items_[it].sigma;
     if (!(leave_out && items_[it].j == leave_j)) f.chi2 += f.z[it] * f.z[it];
+  }
+  return f;
+}
+
+void Pipeline::anchor(std::vector<ResponseModel>& models, const std::vector<bool>& have, const Eigen::VectorXd& x,
+                      const std::vector<double>& mean) const {
+  for (std::size_t it = 0; it < items_.size() && it < mean.size(); ++it) {
+    if (!have[it] || !std::isfinite(mean[it])) continue;
+    const ResponseModel& m = models[it];
+    const double shift = mean[it] - m.predict(x);
+    if (!std::isfinite(shift)) continue;
+    Eigen::VectorXd c = m.coefficients();
+    bool done = false;
+    for (std::size_t t = 0; t < m.terms().size(); ++t)
+      if (m.terms()[t].is_intercept()) {
+        c[Eigen::Index(t)] += shift;
+        done = true;
+      }
+    if (done) models[it] = ResponseModel(m.space(), m.coding(), m.terms(), c, m.response_name());
+  }
+}
+
+std::vector<double> Pipeline::mean_of(const std::vector<std::size_t>& runs) const {
+  std::vector<double> mean(items_.size(), kNaN);
+  for (std::size_t it = 0; it < items_.size(); ++it) {
+    double sum = 0;
+    int n = 0;
+    for (std::size_t r : runs) {
+      const Run& run = runs_[r];
+      if (!run.ok || run.j != items_[it].j) continue;
+      const auto f = run.obs.find(items_[it].o->name);
+      if (f == run.obs.end()) continue;
+      const double y = compared(*items_[it].o, f->second);
+      if (!std::isfinite(y)) continue;
+      sum += y;
+      ++n;
+    }
+    if (n) mean[it] = sum / n;
+  }
+  return mean;
+}
+
+Pipeline::Fit Pipeline::evaluate(const std::vector<ResponseModel>& models, const std::vector<bool>& have,
+                                 const Fit& at) const {
+  Fit f = at;
+  f.z.assign(items_.size(), kNaN);
+  f.chi2 = 0;
+  for (std::size_t it = 0; it < items_.size(); ++it) {
+    if (!have[it]) continue;
+    f.z[it] = (items_[it].meas - models[it].predict(f.point)) / items_[it].sigma;
+    f.chi2 += f.z[it] * f.z[it];
   }
   return f;
 }

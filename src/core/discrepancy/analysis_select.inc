@@ -203,6 +203,9 @@ AnalysisResult Pipeline::run(AnalysisResult res) {
     item.sigma = std::sqrt(item.s_meas * item.s_meas + ss * ss * (1 + 1.0 / double(design_seeds_.size())));
   }
   f0 = solve(base_models_, base_have_, 0, false);
+  r_fit_ = f0.z;
+  anchor(base_models_, base_have_, runs_[resim_runs_.front()].x, mean_of(resim_runs_));
+  f0 = solve(base_models_, base_have_, 0, false);
   res_.free_values.assign(f0.point.data(), f0.point.data() + f0.point.size());
   res_.free_lo.assign(f0.lo.data(), f0.lo.data() + f0.lo.size());
   res_.free_hi.assign(f0.hi.data(), f0.hi.data() + f0.hi.size());
@@ -265,6 +268,14 @@ void Pipeline::screen_and_select() {
     return v - Jk * Jk.colPivHouseholderQr().solve(v);
   };
   const Eigen::VectorXd rp = project(r);
+  // The interval a candidate's strength is fitted over follows from the amplitude its signature
+  // needs against the residuals of the surrogate before it was anchored: the fit is made with
+  // surrogates of the same runs, so that is how far they must reach. (The residuals the re-runs
+  // measure, larger where the surrogate flattered itself, judge the gain.)
+  Eigen::VectorXd r_unanchored = Eigen::VectorXd::Zero(Eigen::Index(m));
+  for (std::size_t it = 0; it < m && it < r_fit_.size(); ++it)
+    if (base_have_[it] && std::isfinite(r_fit_[it])) r_unanchored[Eigen::Index(it)] = r_fit_[it];
+  const Eigen::VectorXd rup = project(r_unanchored);
   const bool beyond_noise = res_.baseline_p < o_.alpha;
   // ---- screening runs: every available candidate at its screening value, design seeds
   struct Screen { const Candidate* c; double off, value; CandidateRange range; std::vector<std::size_t> runs; };
@@ -350,7 +361,9 @@ void Pipeline::screen_and_select() {
     const Eigen::VectorXd sp = project(sig);
     const double ss = sp.squaredNorm(), rs = rp.dot(sp);
     out.screening_cosine = ss > 0 && rp.norm() > 0 ? rs / std::sqrt(ss) / rp.norm() : 0;
-    out.screening_amplitude = best_amplitude(s, sp, rp, out.screening_gain);
+    best_amplitude(s, sp, rp, out.screening_gain);  // the gain: against the residuals measured
+    double unused = 0;
+    out.screening_amplitude = best_amplitude(s, sp, rup, unused);  // the fit's interval
     screened.push_back(out);
   }
   std::sort(screened.begin(), screened.end(),
@@ -379,6 +392,22 @@ void Pipeline::screen_and_select() {
   struct Interval { const Candidate* c = nullptr; double off = 0, p_far = 0, p_lo = 0, p_hi = 0; std::vector<std::size_t> use; };
   std::map<std::string, Interval> intervals;
   std::map<std::string, std::vector<double>> fit_z;  // each fitted candidate's residuals at its fit (noise units)
+  // each fitted candidate's re-runs at its fitted point, every recording and packing seed: they
+  // anchor its surrogate there (anchor()) and, for the winner, give the before / after table
+  std::map<std::string, std::vector<std::size_t>> resim_at;
+  auto resimulate = [&](const Eigen::VectorXd& point, const std::vector<Mechanism>& on, const std::string& phase) {
+    std::vector<Run> batch;
+    for (std::size_t j = 0; j < recs().size(); ++j)
+      for (std::uint64_t seed : all_seeds_) {
+        Run run;
+        run.j = j;
+        run.x = point.head(Eigen::Index(k));
+        run.on = on;
+        run.seed = seed;
+        batch.push_back(run);
+      }
+    return execute(batch, phase);
+  };
   // The fitted interval of p from an amplitude (x 2 for curvature), inside the range: [off, far].
   auto far_end = [](const Screen& s, double amplitude, double& p_lo, double& p_hi) {
     const double side = amplitude >= 0 ? s.range.hi - s.off : s.range.lo - s.off;
@@ -451,7 +480,7 @@ void Pipeline::screen_and_select() {
     }
     const ParameterSpace space(ranges);
     std::vector<bool> have;
-    const std::vector<ResponseModel> models = fit_models(use, space, dims, have);
+    std::vector<ResponseModel> models = fit_models(use, space, dims, have);
     Fit f;
     try {
       f = solve(models, have, 0, false);
@@ -459,6 +488,13 @@ void Pipeline::screen_and_select() {
       out.why = std::string("fit failed: ") + e.what();
       continue;
     }
+    const std::vector<std::size_t> at = resimulate(f.point, c->discrete ? std::vector<Mechanism>{{c, 1.0}}
+                                                                        : std::vector<Mechanism>{{c, f.point[Eigen::Index(k)]}},
+                                                   "fit " + c->name + " re-simulated");
+    anchor(models, have, f.point, mean_of(at));
+    f = evaluate(models, have, f);
+    resim_at[c->name] = at;
+    out.runs += at.size();
     record_fit(out, f, models, have, c->discrete ? 0 : 1, 1);
     if (!c->discrete) intervals[c->name] = Interval{c, s->off, p_far, p_lo, p_hi, use};
     fit_z[c->name] = f.z;
@@ -547,8 +583,9 @@ void Pipeline::screen_and_select() {
       ranges.push_back({I1.c->name, I1.p_lo, I1.p_hi});
       ranges.push_back({I2.c->name, I2.p_lo, I2.p_hi});
       std::vector<bool> have;
-      const std::vector<ResponseModel> models =
-          fit_models(std::vector<std::size_t>(uses.begin(), uses.end()), ParameterSpace(ranges), {{I1.c, I1.off}, {I2.c, I2.off}}, have);
+      const std::vector<Mechanism> pair_dims{{I1.c, I1.off}, {I2.c, I2.off}};
+      std::vector<ResponseModel> models =
+          fit_models(std::vector<std::size_t>(uses.begin(), uses.end()), ParameterSpace(ranges), pair_dims, have);
       CandidateOutcome out;
       out.name = pname;
       out.members = {I1.c->name, I2.c->name};
@@ -557,7 +594,14 @@ void Pipeline::screen_and_select() {
       out.screening_cosine = out.screening_amplitude = kNaN;
       out.runs = pidx.size();
       try {
-        const Fit f = solve(models, have, 0, false);
+        Fit f = solve(models, have, 0, false);
+        const std::vector<std::size_t> at =
+            resimulate(f.point, {{I1.c, f.point[Eigen::Index(k)]}, {I2.c, f.point[Eigen::Index(k + 1)]}},
+                       "fit the pair " + pname + " re-simulated");
+        anchor(models, have, f.point, mean_of(at));
+        f = evaluate(models, have, f);
+        resim_at[pname] = at;
+        out.runs += at.size();
         record_fit(out, f, models, have, 2, 2);
         say("fit the pair " + pname + ": " + I1.c->describe(out.strengths[0]) + " and " + I2.c->describe(out.strengths[1]) +
             ", chi-square " + fixed(out.chi2, 1) + ", AIC " + fixed(out.aic, 1) + " (" + b1.name + " alone " + fixed(b1.aic, 1) +
@@ -631,7 +675,7 @@ void Pipeline::screen_and_select() {
   for (auto& c : rest) ranked.push_back(c);
   for (auto& c : res_.candidates) ranked.push_back(c);  // the unavailable ones
   res_.candidates = ranked;
-  // ---- the winner re-simulated at every recording, every seed
+  // ---- the winner at every recording, every seed
   std::vector<std::size_t> after_runs;
   if (best >= 0) {
     const CandidateOutcome& w = res_.candidates.front();
@@ -646,19 +690,7 @@ void Pipeline::screen_and_select() {
       res_.winner_strengths.push_back(mm.p);
     }
     res_.winner_free_values = w.free_values;
-    Eigen::VectorXd x = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(k));
-    for (std::size_t i = 0; i < k; ++i) x[Eigen::Index(i)] = w.free_values[i];
-    std::vector<Run> batch2;
-    for (std::size_t j = 0; j < recs().size(); ++j)
-      for (std::uint64_t seed : all_seeds_) {
-        Run run;
-        run.j = j;
-        run.x = x;
-        run.on = on;
-        run.seed = seed;
-        batch2.push_back(run);
-      }
-    after_runs = execute(batch2, "refit " + w.name + " re-simulated");
+    after_runs = resim_at.at(w.name);  // its re-runs at its fitted point, made when it was fitted
     res_.after = residual_rows(after_runs);
     std::vector<std::pair<std::string, double>> fv_named;
     for (std::size_t i = 0; i < k; ++i) fv_named.emplace_back(free_[i].name, w.free_values[i]);
@@ -687,6 +719,15 @@ void Pipeline::screen_and_select() {
                       fixed(res_.baseline_heldout_rms, 2) + " to " + fixed(w.heldout_rms, 2) + " noise units (x " +
                       fixed(res_.baseline_heldout_rms / std::max(w.heldout_rms, 1e-9), 1) + "), AIC by " +
                       fixed(res_.baseline_aic - w.aic, 1) + second + ".";
+    // Re-run at its answer, does the winner bring the recordings within noise? If not, it explains
+    // a part of the mismatch, and the reader must know that the rest is still unexplained.
+    const int n_after = int(std::count_if(z.begin(), z.end(), [](double v) { return std::isfinite(v); }));
+    const int added = int(on.size());
+    const double p_after = chi_square_p_value(res_.after_chi2, std::max(1, n_after - int(k) - added));
+    if (n_after > 0 && p_after < o_.alpha)
+      res_.conclusion += " Re-run at that answer the recordings stay beyond noise (chi-square " +
+                         fixed(res_.after_chi2, 1) + " for " + std::to_string(n_after) + " residuals, p = " +
+                         number_text(p_after, 2) + "): it explains a part of the mismatch, not all of it.";
   }
   say("verdict: " + res_.conclusion);
 }
