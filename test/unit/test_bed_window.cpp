@@ -165,10 +165,53 @@ TEST(BedWindow, TakesTheTemplateFromTheInterior) {
   EXPECT_LE(win.template_from() + win.slab(), bed->length() - 1.5 * d + 1e-12);
   // after a shift the front wall clears the template's front face, which is a cut: its grains
   // reach past it
+  World& w = bed->world();
+  std::uint64_t before = 0;
+  for (std::uint64_t id : w.particles().id) before = std::max(before, id + 1);
   ASSERT_EQ(win.follow(0.016), 1);
   EXPECT_NEAR(win.front(), bed->length() + 0.009, 1e-12);
   EXPECT_GE(win.x_max(), win.front());
   EXPECT_LT(win.x_max() - win.front(), bed->max_diameter());
+  // Left free, that face has no ground ahead to lean on and the copy spreads into the gap before
+  // the front wall; the window holds the copy's grains within a largest diameter of it where they
+  // went in, and lets them go when the next copy arrives against them.
+  std::vector<std::uint64_t> face;
+  std::vector<Vec3> at;
+  {
+    const Particles& p = std::as_const(w).particles();
+    for (std::size_t k = 0; k < p.size(); ++k)
+      if (p.id[k] >= before && p.x[k].x() > win.front() - d) {
+        face.push_back(p.id[k]);
+        at.push_back(p.x[k]);
+      }
+  }
+  ASSERT_GT(face.size(), 3u);
+  EXPECT_EQ(win.held(), face.size());
+  auto moved = [&](double& most) {
+    const Particles& p = std::as_const(w).particles();
+    most = 0;
+    for (std::size_t k = 0; k < p.size(); ++k) {
+      const auto f = std::find(face.begin(), face.end(), p.id[k]);
+      if (f != face.end()) most = std::max(most, (p.x[k] - at[std::size_t(f - face.begin())]).norm());
+    }
+  };
+  const std::uint64_t per = std::uint64_t(2e-3 / w.dt());
+  for (int c = 0; c < 20; ++c) {  // 40 ms: a free cut face slumps by a good part of a grain
+    EXPECT_EQ(win.follow(0.016), 0);
+    w.run(per);
+  }
+  double most = 0;
+  moved(most);
+  EXPECT_LT(most, 1e-7) << "a held grain moved";
+  ASSERT_EQ(win.follow(0.025), 1);  // the next copy: the face is let go, the new one held
+  EXPECT_GT(win.held(), 3u);
+  for (int c = 0; c < 20; ++c) {
+    win.follow(0.025);
+    w.run(per);
+  }
+  moved(most);
+  EXPECT_GT(most, 1e-7) << "the old face was not let go";
+  EXPECT_LT(w.max_speed(), std::sqrt(2 * 9.81 * 2 * d));
 }
 
 TEST(BedWindow, ExtendedSurfaceRepeatsTheTemplateSlab) {

@@ -11,6 +11,7 @@
 #include "geometry/wall.hpp"
 #include "io/yaml_section.hpp"
 #include "terrain/bed.hpp"
+#include "world/force_hook.hpp"
 #include "world/world.hpp"
 
 namespace regolith {
@@ -36,6 +37,47 @@ constexpr double kTemplateVolumeTolerance = 0.0025;
 // A rear-face grain that does not fit where its template sat is tried at up to this many quarter
 // radii from there (nearest first).
 constexpr int kRelocationShells = 8;
+
+// Holds grains where they are. Velocity Verlet kicks a grain by f dt / (2 m) after its forces
+// and again before its next drift, so a load of -m v / dt, set after the forces, makes its next
+// drift velocity zero: from then on it does not move, and the grains against it load it as they
+// would a rough wall. The grains are those whose id - first is marked in the mask.
+class FrontFaceHold : public ForceHook {
+ public:
+  void hold(std::uint64_t first, std::vector<std::uint8_t> mask) {
+    first_ = first;
+    mask_ = std::move(mask);
+    count_ = std::size_t(std::count(mask_.begin(), mask_.end(), std::uint8_t(1)));
+  }
+  std::size_t count() const { return count_; }
+  void add_forces(World& w, double dt) override {
+    if (count_ == 0) return;
+    Particles& p = w.particles();
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const std::uint64_t id = p.id[i];
+      if (id < first_ || id - first_ >= mask_.size() || !mask_[id - first_]) continue;
+      if (dt > 0) {
+        p.f[i] = -(p.mass[i] / dt) * p.v[i];
+        p.t[i] = -(p.inertia[i] / dt) * p.w[i];
+      } else {
+        p.f[i].setZero();
+        p.t[i].setZero();
+      }
+    }
+  }
+  std::string name() const override { return "bed_window_front_face_hold"; }
+
+ private:
+  std::uint64_t first_ = 0;
+  std::vector<std::uint8_t> mask_;
+  std::size_t count_ = 0;
+};
+
+std::size_t BedWindow::held() const { return hold_ ? hold_->count() : 0; }
+
+BedWindow::~BedWindow() {
+  if (hold_) bed_.world().remove_force_hook(hold_.get());
+}
 
 namespace {
 Wall& bed_wall(World& w, std::size_t bed_walls, const std::string& name) {
@@ -343,6 +385,18 @@ int BedWindow::follow(double x) {
         ++relocated;
       }
     }
+    // The copy's front face: held where it goes in until the next copy arrives (the one before
+    // is let go now, against this copy's rear face). Left free, it has no ground ahead to lean on
+    // and the whole copy spreads forward and settles into the gap before the front wall.
+    const std::uint64_t first_id = next_id_;
+    std::vector<std::uint8_t> face(keep.size(), 0);
+    for (std::size_t q = 0; q < keep.size(); ++q)
+      face[q] = keep[q].r >= tr_[keep[q].k] && tx_[keep[q].k].x() > slab_ - bed_.max_diameter() ? 1 : 0;
+    if (!hold_) {
+      hold_ = std::make_shared<FrontFaceHold>();
+      w.add_force_hook(hold_);
+    }
+    hold_->hold(first_id, std::move(face));
     for (const Placed& o : keep) {
       const int i = w.add_sphere(o.c, o.r, bed_.grain_material(), tv_[o.k]);
       Particles& q = w.particles();

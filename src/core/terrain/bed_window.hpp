@@ -21,6 +21,10 @@
 //      overlaps them or a wall by more than 2 % of its radius beyond what they do by themselves);
 //      one that would need less is moved to the nearest place within
 //      twice its radius where it fits (clear of the walls by its whole radius), else left out.
+//      The grains of the new copy within a largest grain diameter of its front face are held
+//      where they went in until the next copy arrives (a force hook of the world: the engine's
+//      fused pass is off from the first shift while the window lives), and the previous copy's
+//      face is let go.
 //      Make the window right after Bed::prepare, load or reset.
 // What this changes physically: the ground behind the rear wall is gone, so the rut and whatever
 // it would still push back are cut off `behind` metres behind the body (keep it longer than the
@@ -31,13 +35,16 @@
 // down ground has the interior's density, not the looser packing a wall leaves beside it; where
 // two copies meet, the rear-face grains that overlap are grown in place, pushing their
 // neighbours as they grow: a seam whose packing is a relaxed, not a prepared, one. The front
-// wall stands at the template's front face, which is a cut, so the grains of that face lean on a
-// wall that touches only the outermost of them until the next slab arrives. Grains touching the
+// face of the newest copy is a cut with no ground ahead (the front wall touches only its outermost
+// grains): held, it stands in for that ground until the next copy comes, as the prepared bed's
+// grains ahead of the cut did; left free, the whole copy spread forward and settled into the gap
+// (bench/results/recycling/README.md). Grains touching the
 // moved end walls see a wall jump by one slab: the rear one leaves with its grains, the front one
 // moves away from grains that then lean on the inserted slab. The world's time step and grains'
 // material do not change.
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "base/types.hpp"
@@ -53,6 +60,9 @@ class BedWindow {
   // quarter of the bin length). Throws std::invalid_argument when the slab is not below half the
   // bin length, or the template slab holds no grain.
   explicit BedWindow(Bed& bed, double slab = 0, double behind = 0);
+  ~BedWindow();  // lets the held face go (removes its force hook from the bed's world)
+  BedWindow(const BedWindow&) = delete;
+  BedWindow& operator=(const BedWindow&) = delete;
 
   // Moves the window forward while x - x_min() > behind + slab; returns the slabs moved now.
   int follow(double x);
@@ -89,6 +99,7 @@ class BedWindow {
   // that did not give way
   std::size_t stalled() const { return stalled_; }
   std::size_t template_grains() const { return tx_.size(); }
+  std::size_t held() const;  // grains of the newest copy's front face held now
 
  private:
   Bed& bed_;
@@ -109,6 +120,9 @@ class BedWindow {
     int calls = 0;     // growth steps taken
   };
   std::vector<Growing> growing_;
+  // The newest copy's front face (its grains within a largest grain diameter of it) is held where
+  // it went in until the next copy arrives (terrain/bed_window.cpp: FrontFaceHold).
+  std::shared_ptr<class FrontFaceHold> hold_;
   double surveyed_to_ = 0;  // m: survey() has measured the laid-down cells before this x
   void grow();  // one growth step of the grains inserted smaller
   // Particle i at radius r, with the mass of a grain of that radius but at least the template's
