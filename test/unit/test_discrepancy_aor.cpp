@@ -281,7 +281,9 @@ TEST(DiscrepancyAor, RollingResistanceNamedAndRecovered) {
   // Measured on this case (2026-12-25): held-out rms z 5.67 -> 1.03 (5.5x), fitted 0.466. With the
   // surrogates scored as fitted, not anchored at their answers by re-runs there, the same runs
   // gave 5.42 -> 2.06 (2.6x): each candidate's surrogate flattered its own answer by about a
-  // degree (every design point is one 500-grain pile, 0.9 deg of packing scatter).
+  // degree (every design point is one 500-grain pile, 0.9 deg of packing scatter). The 3x is this
+  // set's, not a guarantee at this pile size: the development sets (truth seed 3, 0.8 deg) gave
+  // 1.7x at rolling friction 0.25 and 4.6x at 0.4 (doc/mismatch.md).
   EXPECT_GE(r.baseline_heldout_rms / r.after_heldout_rms, 3.0);
 }
 
