@@ -214,7 +214,11 @@ class Pipeline {
   // compared on what the simulations do there, not on how much each surrogate flatters itself.
   void anchor(std::vector<ResponseModel>& models, const std::vector<bool>& have, const Eigen::VectorXd& x,
               const std::vector<double>& mean) const;
-  std::vector<double> mean_of(const std::vector<std::size_t>& runs) const;  // per item, NaN: none
+  // per item, the mean of `runs` (compared units; NaN: none) and, where asked, how many it averages
+  std::vector<double> mean_of(const std::vector<std::size_t>& runs, std::vector<int>* counts = nullptr) const;
+  // Every recording run at x (the free parameters, then any further coordinates, which are not
+  // read) with `on` switched on, at every packing seed: the runs' indices.
+  std::vector<std::size_t> rerun_at(const Eigen::VectorXd& x, const std::vector<Mechanism>& on, const std::string& phase);
   // z and chi-square of the models at a given point (solve() without the search)
   Fit evaluate(const std::vector<ResponseModel>& models, const std::vector<bool>& have, const Fit& at) const;
   // LOCO: per item its held-out z
@@ -421,8 +425,9 @@ void Pipeline::anchor(std::vector<ResponseModel>& models, const std::vector<bool
   }
 }
 
-std::vector<double> Pipeline::mean_of(const std::vector<std::size_t>& runs) const {
+std::vector<double> Pipeline::mean_of(const std::vector<std::size_t>& runs, std::vector<int>* counts) const {
   std::vector<double> mean(items_.size(), kNaN);
+  if (counts) counts->assign(items_.size(), 0);
   for (std::size_t it = 0; it < items_.size(); ++it) {
     double sum = 0;
     int n = 0;
@@ -437,8 +442,24 @@ std::vector<double> Pipeline::mean_of(const std::vector<std::size_t>& runs) cons
       ++n;
     }
     if (n) mean[it] = sum / n;
+    if (counts) (*counts)[it] = n;
   }
   return mean;
+}
+
+std::vector<std::size_t> Pipeline::rerun_at(const Eigen::VectorXd& x, const std::vector<Mechanism>& on,
+                                            const std::string& phase) {
+  std::vector<Run> batch;
+  for (std::size_t j = 0; j < recs().size(); ++j)
+    for (std::uint64_t seed : all_seeds_) {
+      Run run;
+      run.j = j;
+      run.x = x.head(Eigen::Index(free_.size()));
+      run.on = on;
+      run.seed = seed;
+      batch.push_back(run);
+    }
+  return execute(batch, phase);
 }
 
 Pipeline::Fit Pipeline::evaluate(const std::vector<ResponseModel>& models, const std::vector<bool>& have,
@@ -483,19 +504,11 @@ double sum_sq(const std::vector<double>& z) {
 
 std::vector<ResidualRow> Pipeline::residual_rows(const std::vector<std::size_t>& runs) const {
   std::vector<ResidualRow> rows;
-  for (const Item& item : items_) {
-    double s = 0;
-    int n = 0;
-    for (std::size_t r : runs) {
-      const Run& run = runs_[r];
-      if (!run.ok || run.j != item.j) continue;
-      auto f = run.obs.find(item.o->name);
-      if (f == run.obs.end()) continue;
-      const double y = compared(*item.o, f->second);
-      if (!std::isfinite(y)) continue;
-      s += y;
-      ++n;
-    }
+  std::vector<int> counts;
+  const std::vector<double> means = mean_of(runs, &counts);
+  for (std::size_t it = 0; it < items_.size(); ++it) {
+    const Item& item = items_[it];
+    const int n = counts[it];
     ResidualRow row;
     row.recording = recs()[item.j].id;
     row.observable = item.o->name;
@@ -506,7 +519,7 @@ std::vector<ResidualRow> Pipeline::residual_rows(const std::vector<std::size_t>&
     if (!n) {
       row.simulated = row.z = row.sigma = kNaN;
     } else {
-      const double mean = s / n;
+      const double mean = means[it];
       const double ss = scatter_.count(item.o->name) ? scatter_.at(item.o->name) : 0.0;
       row.sigma = std::sqrt(item.s_meas * item.s_meas + ss * ss * (1 + 1.0 / n));
       row.simulated = observable_units(*item.o, mean);

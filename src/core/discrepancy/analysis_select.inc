@@ -168,18 +168,7 @@ AnalysisResult Pipeline::run(AnalysisResult res) {
     return s;
   }());
   // ---- noise: the answer re-run at every seed
-  {
-    std::vector<Run> batch;
-    for (std::size_t j = 0; j < recs().size(); ++j)
-      for (std::uint64_t s : all_seeds_) {
-        Run run;
-        run.j = j;
-        run.x = theta0_;
-        run.seed = s;
-        batch.push_back(run);
-      }
-    resim_runs_ = execute(batch, "noise (baseline at other packing seeds)");
-  }
+  resim_runs_ = rerun_at(theta0_, {}, "noise (baseline at other packing seeds)");
   for (const ObservableInfo& info : a_.observables()) {
     double pooled = 0;
     int dof = 0;
@@ -395,19 +384,6 @@ void Pipeline::screen_and_select() {
   // each fitted candidate's re-runs at its fitted point, every recording and packing seed: they
   // anchor its surrogate there (anchor()) and, for the winner, give the before / after table
   std::map<std::string, std::vector<std::size_t>> resim_at;
-  auto resimulate = [&](const Eigen::VectorXd& point, const std::vector<Mechanism>& on, const std::string& phase) {
-    std::vector<Run> batch;
-    for (std::size_t j = 0; j < recs().size(); ++j)
-      for (std::uint64_t seed : all_seeds_) {
-        Run run;
-        run.j = j;
-        run.x = point.head(Eigen::Index(k));
-        run.on = on;
-        run.seed = seed;
-        batch.push_back(run);
-      }
-    return execute(batch, phase);
-  };
   // The fitted interval of p from an amplitude (x 2 for curvature), inside the range: [off, far].
   auto far_end = [](const Screen& s, double amplitude, double& p_lo, double& p_hi) {
     const double side = amplitude >= 0 ? s.range.hi - s.off : s.range.lo - s.off;
@@ -488,9 +464,9 @@ void Pipeline::screen_and_select() {
       out.why = std::string("fit failed: ") + e.what();
       continue;
     }
-    const std::vector<std::size_t> at = resimulate(f.point, c->discrete ? std::vector<Mechanism>{{c, 1.0}}
-                                                                        : std::vector<Mechanism>{{c, f.point[Eigen::Index(k)]}},
-                                                   "fit " + c->name + " re-simulated");
+    const std::vector<Mechanism> on = c->discrete ? std::vector<Mechanism>{{c, 1.0}}
+                                                  : std::vector<Mechanism>{{c, f.point[Eigen::Index(k)]}};
+    const std::vector<std::size_t> at = rerun_at(f.point, on, "fit " + c->name + " re-simulated");
     anchor(models, have, f.point, mean_of(at));
     f = evaluate(models, have, f);
     resim_at[c->name] = at;
@@ -596,8 +572,8 @@ void Pipeline::screen_and_select() {
       try {
         Fit f = solve(models, have, 0, false);
         const std::vector<std::size_t> at =
-            resimulate(f.point, {{I1.c, f.point[Eigen::Index(k)]}, {I2.c, f.point[Eigen::Index(k + 1)]}},
-                       "fit the pair " + pname + " re-simulated");
+            rerun_at(f.point, {{I1.c, f.point[Eigen::Index(k)]}, {I2.c, f.point[Eigen::Index(k + 1)]}},
+                     "fit the pair " + pname + " re-simulated");
         anchor(models, have, f.point, mean_of(at));
         f = evaluate(models, have, f);
         resim_at[pname] = at;
