@@ -4,9 +4,9 @@
 //                    [--set name=value ...] [--free name=lo:hi ...] [--sample-scale s] [--particle-scale s]
 //                    [--design-seeds n] [--noise-seeds n] [--fits n] [--no-pairs] [--seed s] [--alpha a] [--processes n]
 //                    [--no-plot] [campaign flags]
-//   regolith_explain --generate DIR --mechanism none|NAME [--strength p] [--confining P1,P2,...]
+//   regolith_explain --generate DIR --mechanism none|NAME|NAME+NAME [--strength p[,p2]] [--confining P1,P2,...]
 //                    [--noise r] [--noise-seed s] [--key FILE] [--config ...] [--set ...] [--processes n]
-//   regolith_explain --generate DIR --test angle_of_repose --mechanism none|NAME [--strength p]
+//   regolith_explain --generate DIR --test angle_of_repose --mechanism none|NAME|NAME+NAME [--strength p[,p2]]
 //                    [--gravities g1,g2,g3] [--grain-sizes d1,d2] [--angle-noise deg] [--noise-seed s]
 //                    [--key FILE] [--config AOR.yaml] [--set ...] [--processes n]
 //
@@ -28,8 +28,8 @@
 //   SIGTERM stops the campaign (exit 4). --in-process runs the tests in threads of this process.
 // Progress on stderr; the report (report.md, result.yaml, CSV tables, material.yaml, plots through
 // scripts/plot_mismatch.py) in DIR.
-// --generate: a concealed recording set (mechanism at strength p, noise added), its label in --key
-//   (default DIR.key.yaml), never in the set.
+// --generate: a concealed recording set (mechanism at strength p, noise added; a pair a+b at
+//   --strength p,p2), its label in --key (default DIR.key.yaml), never in the set.
 // Exit status: 0 done, 1 bad command line or input (the message names the file, line and key),
 //   4 campaign stopped (resume it with --resume and the same --campaign-dir).
 #include <yaml-cpp/yaml.h>
@@ -60,9 +60,9 @@ void usage(std::ostream& o) {
        "                        [--set name=value ...] [--free name=lo:hi ...] [--sample-scale s] [--particle-scale s]\n"
        "                        [--design-seeds n] [--noise-seeds n] [--fits n] [--no-pairs] [--seed s] [--alpha a] [--processes n]\n"
        "                        [--no-plot] [--in-process] [campaign flags]\n"
-       "       regolith_explain --generate DIR --mechanism none|NAME [--strength p] [--confining P1,P2,...] [--noise r]\n"
+       "       regolith_explain --generate DIR --mechanism none|NAME|NAME+NAME [--strength p[,p2]] [--confining P1,P2,...] [--noise r]\n"
        "                        [--noise-seed s] [--key FILE] [--config ...] [--set ...] [--processes n]\n"
-       "       regolith_explain --generate DIR --test angle_of_repose --mechanism none|NAME [--strength p]\n"
+       "       regolith_explain --generate DIR --test angle_of_repose --mechanism none|NAME|NAME+NAME [--strength p[,p2]]\n"
        "                        [--gravities g1,g2,g3] [--grain-sizes d1,d2] [--angle-noise deg] [--noise-seed s]\n"
        "                        [--key FILE] [--config AOR.yaml] [--set ...] [--processes n]\n"
        "campaign flags (the analysis's simulations; doc/campaigns.md):\n"
@@ -149,7 +149,12 @@ int main(int argc, char** argv) {
       }
       else if (a == "--generate") generate = value();
       else if (a == "--mechanism") mechanism = value();
-      else if (a == "--strength") g.strength = ga.strength = number(value(), a);
+      else if (a == "--strength") {  // p, or p1,p2 for a pair --mechanism a+b
+        const std::vector<std::string> v = split(value());
+        if (v.empty() || v.size() > 2) throw std::invalid_argument("--strength: one value, or two for a pair a+b");
+        g.strength = ga.strength = number(v[0], a);
+        if (v.size() == 2) g.second_strength = ga.second_strength = number(v[1], a);
+      }
       else if (a == "--test") test = value();
       else if (a == "--gravities") {
         ga.gravities.clear();

@@ -1,7 +1,8 @@
 // The mismatch analysis' pieces against independent values: the chi-square tail (tabulated
 // quantiles), the curve observables of an analytic curve, the candidate library's errors, the
-// recording reader's errors as the analysis reports them.
+// recording reader's errors as the analysis reports them, the concealed-set generator's pair.
 #include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
 
 #include <cmath>
 #include <filesystem>
@@ -9,6 +10,7 @@
 
 #include "discrepancy/analysis.hpp"
 #include "discrepancy/candidates.hpp"
+#include "discrepancy/conceal.hpp"
 #include "discrepancy/observables.hpp"
 
 using namespace regolith;
@@ -157,5 +159,63 @@ TEST(Discrepancy, BadBaselineMaterialIsNamed) {
   } catch (const std::exception& e) {
     EXPECT_NE(std::string(e.what()).find("broken.yaml"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("youngs_modulus"), std::string::npos) << e.what();
+  }
+}
+
+// A concealed set with two mechanisms at once ("a+b", as the analysis names a pair): both are
+// switched on in every run at their own strengths, the label says so, and a pair naming one
+// candidate twice or an unknown member is refused. The runner records the configurations instead
+// of simulating them.
+TEST(Discrepancy, ConcealedPairSwitchesBothOn) {
+  ConcealOptions c;
+  c.base.contact.normal = "hertz";
+  c.mechanism = "adhesion+rolling_resistance";
+  c.strength = 3.0;
+  c.second_strength = 0.25;
+  c.folder = (fs::temp_directory_path() / "regolith_concealed_pair_unit" / "set").string();
+  fs::remove_all(fs::path(c.folder).parent_path());
+  std::vector<TriaxialConfig> seen;
+  c.runner = [&](const std::vector<TriaxialConfig>& configs, const TriaxialBatchProgressFn&) {
+    seen = configs;
+    std::vector<TriaxialResult> out(configs.size());
+    for (std::size_t i = 0; i < out.size(); ++i) {
+      out[i].ok = true;
+      out[i].confining_stress = configs[i].confining_stress;
+      out[i].peak_deviatoric_stress = 2 * configs[i].confining_stress;
+      out[i].residual_deviatoric_stress = 1.5 * configs[i].confining_stress;
+      out[i].axial_strain_at_peak = 0.02;
+      out[i].curve = {{0.0, 0.0, 0.0}, {0.02, out[i].peak_deviatoric_stress, 0.001}};
+      out[i].particles = 300;
+    }
+    return out;
+  };
+  const ConcealResult r = generate_concealed_triaxial(c);
+  ASSERT_EQ(seen.size(), 4u);
+  for (const TriaxialConfig& t : seen) {
+    EXPECT_EQ(t.contact.adhesion, "jkr");
+    EXPECT_DOUBLE_EQ(t.particle_particle.surface_energy, 3.0);
+    EXPECT_EQ(t.contact.rolling, "epsd2");
+    EXPECT_DOUBLE_EQ(t.particle_particle.rolling_friction, 0.25);
+  }
+  std::ifstream k(r.key_file);
+  const std::string key((std::istreambuf_iterator<char>(k)), std::istreambuf_iterator<char>());
+  EXPECT_NE(key.find("mechanism: adhesion+rolling_resistance"), std::string::npos) << key;
+  EXPECT_NE(key.find("strengths: [3, 0.25]"), std::string::npos) << key;
+  const YAML::Node label = YAML::LoadFile(r.key_file);  // a YAML file, the pair's lists included
+  ASSERT_EQ(label["parameters"].size(), 2u) << key;
+  EXPECT_DOUBLE_EQ(label["strengths"][1].as<double>(), 0.25);
+  // the set itself does not name the mechanism
+  std::ifstream m(r.manifest);
+  const std::string manifest((std::istreambuf_iterator<char>(m)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(manifest.find("adhesion"), std::string::npos);
+  EXPECT_EQ(manifest.find("rolling"), std::string::npos);
+  for (const std::string bad : {"adhesion+adhesion", "adhesion+magic_glue", "adhesion+rolling_resistance+stiffness"}) {
+    c.mechanism = bad;
+    try {
+      generate_concealed_triaxial(c);
+      FAIL() << bad << ": no error";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("mechanism"), std::string::npos) << e.what();
+    }
   }
 }

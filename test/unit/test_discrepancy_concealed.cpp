@@ -44,6 +44,8 @@ struct Case {
   double strength;
   std::uint64_t seed;
   double noise;
+  double second_strength = 0;  // a pair "a+b": b's strength
+  std::vector<double> stresses = {5000, 10000, 20000, 40000};  // Pa
 };
 
 AnalysisResult run_case(const Case& k) {
@@ -54,6 +56,8 @@ AnalysisResult run_case(const Case& k) {
   c.base.seed = k.seed;
   c.mechanism = k.mechanism;
   c.strength = k.strength;
+  c.second_strength = k.second_strength;
+  c.confining_stresses = k.stresses;
   c.relative_noise = k.noise;
   c.noise_seed = k.seed * 31 + 5;
   c.folder = (dir / "set").string();
@@ -77,6 +81,7 @@ void print(const AnalysisResult& r) {
   for (const auto& c : r.candidates)
     std::cerr << "  " << c.name << " " << c.status << " gain " << c.screening_gain << " cos " << c.screening_cosine
               << " strength " << c.strength << " aic " << c.aic << " heldout " << c.heldout_rms << " " << c.why << "\n";
+  for (const auto& n : r.notes) std::cerr << "  note: " << n << "\n";
   std::cerr << "  baseline aic " << r.baseline_aic << " heldout " << r.baseline_heldout_rms << " runs " << r.runs << " in "
             << r.seconds << " s\n";
 }
@@ -112,4 +117,32 @@ TEST(DiscrepancyConcealed, AdhesionNamedAndRecovered) {
   // (unanchored, on 2026-12-24: 4.6, +53 %, and 3.4x). The gap is stated, not hidden: this case
   // asserts the 2x that holds with room; the 3x holds for rolling resistance (3.9x) only.
   EXPECT_GE(r.baseline_heldout_rms / r.after_heldout_rms, 2.0);
+}
+
+// Two mechanisms at once: adhesion (acting at low stress) with rolling resistance (raising every
+// peak), six confining stresses from 2.5 to 80 kPa. What the analysis must do: name one of the two
+// (or the pair) and, where it names one alone, not claim that it explains the recordings: re-run
+// at its answer they must stay beyond noise. Measured (2026-12-25, this case): rolling resistance
+// named alone (0.487 for 0.25: it takes adhesion's share too), held-out rms z 2.96 -> 1.18 (2.5x),
+// re-run chi-square 58.5 for 30 residuals (p = 0.0006), the conclusion saying it explains a part;
+// the pair was not fitted (no other signature, taken at the baseline's answer, explained enough of
+// what rolling resistance left). On four stresses (5-40 kPa) rolling resistance alone (0.416)
+// brought the set within noise (chi-square 18.9 for 20): there the two are not told apart by the
+// data at all. Naming the pair is not shown on DEM data (doc/mismatch.md, "Not done").
+TEST(DiscrepancyConcealed, PairSetIsNotExplainedAwayByOne) {
+  const double adhesion = 3.0, rolling = 0.25;
+  const AnalysisResult r = run_case({"pair", "adhesion+rolling_resistance", adhesion, 19, 0.04, rolling,
+                                     {2500, 5000, 10000, 20000, 40000, 80000}});
+  print(r);
+  ASSERT_TRUE(r.ok) << r.message;
+  const bool pair = r.verdict == "adhesion+rolling_resistance" || r.verdict == "rolling_resistance+adhesion";
+  ASSERT_TRUE(pair || r.verdict == "adhesion" || r.verdict == "rolling_resistance") << r.conclusion;
+  EXPECT_GE(r.baseline_heldout_rms / r.after_heldout_rms, 2.0);
+  if (!pair) {
+    int n = 0;
+    for (const ResidualRow& row : r.after) n += std::isfinite(row.z) ? 1 : 0;
+    ASSERT_GT(n, 0);
+    const double p_after = chi_square_p_value(r.after_chi2, std::max(1, n - int(r.free_names.size()) - 1));
+    EXPECT_LT(p_after, 0.05) << "one mechanism of two said to explain the recordings: " << r.conclusion;
+  }
 }

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <sstream>
 #include <stdexcept>
 
@@ -35,6 +36,53 @@ struct Normal {
 
 std::string n(double v) { return number_text(v); }
 
+// The mechanisms a concealed set switches on: none, one candidate, or a pair "a+b" (strength for
+// a, second for b). `unavailable` says why a candidate cannot be switched on over the set's base
+// ("" = it can).
+struct Switched {
+  const Candidate* candidate;
+  double strength;
+};
+std::vector<Switched> switched_on(const std::string& mechanism, double strength, double second,
+                                  const std::function<std::string(const Candidate&)>& unavailable) {
+  if (mechanism == "none") return {};
+  std::vector<std::string> names;
+  const std::size_t plus = mechanism.find('+');
+  if (plus == std::string::npos) names = {mechanism};
+  else names = {mechanism.substr(0, plus), mechanism.substr(plus + 1)};
+  if (names.size() == 2 && (names[0] == names[1] || names[1].find('+') != std::string::npos))
+    throw std::invalid_argument("mechanism: '" + mechanism + "': a pair names two different candidates, 'a+b'");
+  std::vector<Switched> out;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const Candidate* c = find_candidate(names[i]);
+    if (!c) throw std::invalid_argument("mechanism: unknown '" + names[i] + "'; known: none, " + candidate_names());
+    const std::string why = unavailable(*c);
+    if (!why.empty()) throw std::invalid_argument("mechanism: " + names[i] + " cannot be switched on: " + why);
+    out.push_back({c, i == 0 ? strength : second});
+  }
+  return out;
+}
+
+// A YAML single-quoted scalar (a parameter's description holds commas).
+std::string quoted(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("''") : std::string(1, c);
+  return q + "'";
+}
+
+// The label's lines for what was switched on: mechanism, strength, parameter (a pair: both
+// strengths and parameters too).
+std::string key_lines(const std::string& mechanism, const std::vector<Switched>& on) {
+  std::ostringstream k;
+  k << "mechanism: " << mechanism << "\nstrength: " << n(on.empty() ? 0.0 : on.front().strength) << "\n"
+    << "parameter: " << (on.empty() ? std::string("-") : on.front().candidate->parameter) << "\n";
+  if (on.size() > 1) {
+    k << "strengths: [" << n(on[0].strength) << ", " << n(on[1].strength) << "]\n"
+      << "parameters: [" << quoted(on[0].candidate->parameter) << ", " << quoted(on[1].candidate->parameter) << "]\n";
+  }
+  return k.str();
+}
+
 }  // namespace
 
 ConcealResult generate_concealed_triaxial(const ConcealOptions& o) {
@@ -43,18 +91,13 @@ ConcealResult generate_concealed_triaxial(const ConcealOptions& o) {
     throw std::invalid_argument("confining_stresses: " + std::to_string(o.confining_stresses.size()) +
                                 " given; a concealed triaxial set needs at least 4");
   if (!(o.relative_noise >= 0) || !(o.strain_noise >= 0)) throw std::invalid_argument("noise: must be >= 0");
-  const Candidate* cand = nullptr;
-  if (o.mechanism != "none") {
-    cand = find_candidate(o.mechanism);
-    if (!cand) throw std::invalid_argument("mechanism: unknown '" + o.mechanism + "'; known: none, " + candidate_names());
-    const std::string why = cand->unavailable(o.base);
-    if (!why.empty()) throw std::invalid_argument("mechanism: " + o.mechanism + " cannot be switched on: " + why);
-  }
+  const std::vector<Switched> on = switched_on(o.mechanism, o.strength, o.second_strength,
+                                               [&](const Candidate& c) { return c.unavailable(o.base); });
   std::vector<TriaxialConfig> configs;
   for (double s : o.confining_stresses) {
     TriaxialConfig c = o.base;
     c.set_parameter("confining_stress", s);
-    if (cand) cand->apply_triaxial(c, o.strength);
+    for (const Switched& x : on) x.candidate->apply_triaxial(c, x.strength);
     c.output_dir.clear();
     c.validate();
     configs.push_back(c);
@@ -106,8 +149,7 @@ ConcealResult generate_concealed_triaxial(const ConcealOptions& o) {
   res.key_file = o.key_file.empty() ? fs::path(o.folder).lexically_normal().string() + ".key.yaml" : o.key_file;
   std::ostringstream k;
   k << "# The label of a concealed recording set: what made it. The analysis never reads this file.\n"
-    << "set: " << o.folder << "\nmechanism: " << o.mechanism << "\nstrength: " << n(o.strength) << "\n"
-    << "parameter: " << (cand ? cand->parameter : std::string("-")) << "\n"
+    << "set: " << o.folder << "\n" << key_lines(o.mechanism, on)
     << "friction: " << n(o.base.particle_particle.friction) << "\nseed: " << o.base.seed << "\nnoise_seed: " << o.noise_seed
     << "\nrelative_noise: " << n(o.relative_noise) << "\nstrain_noise: " << n(o.strain_noise) << "\n"
     << "particles: " << res.runs.front().particles << "\n";
@@ -133,13 +175,10 @@ AorConcealResult generate_concealed_aor(const AorConcealOptions& o) {
   for (std::size_t i = 0; i < sizes.size(); ++i)
     if (!(sizes[i] > 0)) throw std::invalid_argument("grain_sizes[" + std::to_string(i) + "]: must be > 0");
   if (!(o.angle_noise_deg >= 0)) throw std::invalid_argument("angle_noise_deg: must be >= 0");
-  const Candidate* cand = nullptr;
-  if (o.mechanism != "none") {
-    cand = find_candidate(o.mechanism);
-    if (!cand) throw std::invalid_argument("mechanism: unknown '" + o.mechanism + "'; known: none, " + candidate_names());
-    const std::string why = cand->aor_unavailable ? cand->aor_unavailable(o.base) : "not available in the angle-of-repose protocol";
-    if (!why.empty()) throw std::invalid_argument("mechanism: " + o.mechanism + " cannot be switched on: " + why);
-  }
+  const std::vector<Switched> on =
+      switched_on(o.mechanism, o.strength, o.second_strength, [&](const Candidate& c) {
+        return c.aor_unavailable ? c.aor_unavailable(o.base) : std::string("not available in the angle-of-repose protocol");
+      });
   std::vector<AorConfig> configs;
   for (double g : o.gravities)
     for (double d : sizes) {
@@ -153,7 +192,7 @@ AorConcealResult generate_concealed_aor(const AorConcealOptions& o) {
           *x *= f;
         c.lift_speed *= std::sqrt(f);
       }
-      if (cand) cand->apply_aor(c, o.strength);
+      for (const Switched& x : on) x.candidate->apply_aor(c, x.strength);
       c.output_dir.clear();
       try {
         c.validate();
@@ -196,8 +235,7 @@ AorConcealResult generate_concealed_aor(const AorConcealOptions& o) {
   res.key_file = o.key_file.empty() ? fs::path(o.folder).lexically_normal().string() + ".key.yaml" : o.key_file;
   std::ostringstream k;
   k << "# The label of a concealed recording set: what made it. The analysis never reads this file.\n"
-    << "set: " << o.folder << "\ntest: angle_of_repose\nmechanism: " << o.mechanism << "\nstrength: " << n(o.strength) << "\n"
-    << "parameter: " << (cand ? cand->parameter : std::string("-")) << "\n"
+    << "set: " << o.folder << "\ntest: angle_of_repose\n" << key_lines(o.mechanism, on)
     << "friction: " << n(o.base.particle_particle.friction) << "\nseed: " << o.base.seed << "\nnoise_seed: " << o.noise_seed
     << "\nangle_noise_deg: " << n(o.angle_noise_deg) << "\nparticles: " << o.base.particles << "\nangles_deg: [";
   for (std::size_t i = 0; i < res.runs.size(); ++i) k << (i ? ", " : "") << n(res.runs[i].angle_deg);

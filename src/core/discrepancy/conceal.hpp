@@ -1,6 +1,6 @@
 #pragma once
 // Concealed-data generator: recording sets made with the suite's own engine, a mechanism of the
-// candidate library switched on at a chosen strength (or none: the null set), several confining
+// candidate library switched on at a chosen strength (or two at once, or none: the null set), several confining
 // stresses (triaxial) or several gravities and grain sizes (angle of repose), measurement noise
 // added. The label (mechanism, strength, seeds, noise) goes to a key
 // file apart from the set; the set itself says only what a laboratory would (FORMAT.md).
@@ -16,8 +16,9 @@ namespace regolith::discrepancy {
 
 struct ConcealOptions {
   TriaxialConfig base;                   // the hidden truth without the mechanism (friction, sample, ...)
-  std::string mechanism = "none";        // none | a candidate library name
-  double strength = 0;                   // the candidate's parameter p
+  std::string mechanism = "none";        // none | a candidate library name | a pair "a+b" (the analysis's name for one)
+  double strength = 0;                   // the (first) candidate's parameter p
+  double second_strength = 0;            // a pair: the second candidate's parameter
   std::vector<double> confining_stresses = {5000, 10000, 20000, 40000};  // Pa
   double relative_noise = 0.03;          // one-sigma measurement noise of the stress scalars (fraction)
   double strain_noise = 0.001;           // one-sigma noise of strains (axial strain at peak, series)
@@ -34,8 +35,8 @@ struct ConcealResult {
   std::vector<TriaxialResult> runs;
 };
 
-// Throws std::invalid_argument naming the option (unknown mechanism, fewer than 4 stresses, a
-// candidate unavailable over this base) and std::runtime_error when a run fails or a file cannot
+// Throws std::invalid_argument naming the option (unknown mechanism, a pair naming one candidate
+// twice, fewer than 4 stresses, a candidate unavailable over this base) and std::runtime_error when a run fails or a file cannot
 // be written.
 ConcealResult generate_concealed_triaxial(const ConcealOptions& options);
 
@@ -45,8 +46,9 @@ ConcealResult generate_concealed_triaxial(const ConcealOptions& options);
 // the apparatus' dimensions).
 struct AorConcealOptions {
   AorConfig base;                        // the hidden truth without the mechanism (friction, apparatus at base.d50, ...)
-  std::string mechanism = "none";        // none | a candidate library name
-  double strength = 0;                   // the candidate's parameter p
+  std::string mechanism = "none";        // none | a candidate library name | a pair "a+b"
+  double strength = 0;                   // the (first) candidate's parameter p
+  double second_strength = 0;            // a pair: the second candidate's parameter
   std::vector<double> gravities = {9.81, 3.71, 1.62};  // m/s^2 (Earth, Mars, Moon)
   std::vector<double> grain_sizes;       // d50 (m); empty = base.d50 and 1.5 x base.d50
   // The apparatus (funnel or cylinder, plate) scaled with the grain size (lift speed with its
