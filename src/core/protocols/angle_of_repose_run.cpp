@@ -477,10 +477,31 @@ class Runner {
     double mass = 0;
     std::vector<double> radial;
     if (!cylinder_) outlet_z_ = static_cast<ConeWall*>(funnel_.front())->axis_point().z();
+    // Grains in flight (touching nothing and moving: the stream below a funnel that has not
+    // emptied when run.max_time ends the run, a grain bouncing off the pile) are not the pile;
+    // kept, the stream's top would be taken for the apex and the crop band would follow it.
+    const double v_flight = std::max(0.02, 0.25 * std::sqrt(2 * c_.gravity * d50_));
+    std::size_t in_flight = 0;
+    double tip = 0;  // of every grain out of the funnel, a stream's too (the clog check below)
+    std::vector<char> body_touches;  // a clump touches something when any of its members does
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (p.body[i] >= 0 && p.contacts[i] > 0) {
+        if (std::size_t(p.body[i]) >= body_touches.size()) body_touches.resize(std::size_t(p.body[i]) + 1, 0);
+        body_touches[std::size_t(p.body[i])] = 1;
+      }
+    const auto touches = [&](std::size_t i) {
+      if (p.body[i] < 0) return p.contacts[i] > 0;
+      return std::size_t(p.body[i]) < body_touches.size() && body_touches[std::size_t(p.body[i])] != 0;
+    };
     for (std::size_t i = 0; i < p.size(); ++i) {
       const Vec3& c = p.x[i];
       if (c.z() <= 0 || c.z() >= outlet_z_) continue;  // below the plate, or still in the funnel
       if (c.head<2>().norm() > plate_r_ + dmax_) continue;
+      tip = std::max(tip, c.z());
+      if (!touches(i) && p.v[i].squaredNorm() > v_flight * v_flight) {
+        ++in_flight;
+        continue;
+      }
       x.push_back(c);
       r.push_back(p.radius[i]);
       radial.push_back(c.head<2>().norm());
@@ -488,6 +509,7 @@ class Runner {
     }
     res_.particles = x.size();
     res_.metrics["particles_in_pile"] = double(x.size());
+    res_.metrics["particles_in_flight"] = double(in_flight);
     if (!clumps_) res_.metrics["pile_mass_kg"] = mass;
     if (!radial.empty()) {
       std::sort(radial.begin(), radial.end());
@@ -512,11 +534,10 @@ class Runner {
       // ISO test legitimately and is measured; a lifted funnel rises ahead of its pile, so there
       // most grains held is a clog wherever the tip is.)
       const std::size_t held = count_in_source();
-      double tip = 0;
-      for (const auto& c : x) tip = std::max(tip, c.z());
-      if (held > x.size() && (tip < outlet_z_ - 3 * d50_ || c_.method == "funnel_lifted"))
+      const std::size_t out = x.size() + in_flight;
+      if (held > out && (tip < outlet_z_ - 3 * d50_ || c_.method == "funnel_lifted"))
         throw std::runtime_error("the funnel clogged: " + std::to_string(held) + " of " +
-                                 std::to_string(held + x.size()) + " particles stayed in it while the pile tip is " +
+                                 std::to_string(held + out) + " particles stayed in it while the pile tip is " +
                                  std::to_string((outlet_z_ - tip) / d50_).substr(0, 5) + " d50 below the outlet" +
                                  kClogHint);
     }
