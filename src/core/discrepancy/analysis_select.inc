@@ -318,13 +318,9 @@ void Pipeline::screen_and_select() {
   const std::vector<std::size_t> sidx = execute(batch, "screening (" + std::to_string(screens.size()) + " candidates)");
   for (std::size_t a = 0; a < screens.size(); ++a)
     for (std::size_t b = 0; b < recs().size() * design_seeds_.size(); ++b) screens[a].runs.push_back(sidx[screen_first[a] + b]);
-  std::vector<CandidateOutcome> screened;
-  for (const Screen& s : screens) {
-    CandidateOutcome out;
-    out.name = s.c->name;
-    out.status = "screened";
-    out.off_value = s.off;
-    out.screening_value = s.value;
+  // A signature: per residual item, the mean over the design seeds of (a run with the mechanism
+  // minus the run without it at the same recording and packing seed) / sigma.
+  auto signature_of = [&](const std::vector<std::size_t>& with, const std::vector<std::size_t>& without) {
     Eigen::VectorXd sig = Eigen::VectorXd::Zero(Eigen::Index(m));
     for (std::size_t it = 0; it < m; ++it) {
       double d = 0;
@@ -332,9 +328,9 @@ void Pipeline::screen_and_select() {
       for (std::uint64_t seed : design_seeds_) {
         const Run* on = nullptr;
         const Run* off = nullptr;
-        for (std::size_t rr : s.runs)
+        for (std::size_t rr : with)
           if (runs_[rr].j == items_[it].j && runs_[rr].seed == seed) on = &runs_[rr];
-        for (std::size_t rr : resim_runs_)
+        for (std::size_t rr : without)
           if (runs_[rr].j == items_[it].j && runs_[rr].seed == seed) off = &runs_[rr];
         if (!on || !off || !on->ok || !off->ok) continue;
         const auto a = on->obs.find(items_[it].o->name), b = off->obs.find(items_[it].o->name);
@@ -346,6 +342,16 @@ void Pipeline::screen_and_select() {
       }
       if (n) sig[Eigen::Index(it)] = d / n / items_[it].sigma;
     }
+    return sig;
+  };
+  std::vector<CandidateOutcome> screened;
+  for (const Screen& s : screens) {
+    CandidateOutcome out;
+    out.name = s.c->name;
+    out.status = "screened";
+    out.off_value = s.off;
+    out.screening_value = s.value;
+    const Eigen::VectorXd sig = signature_of(s.runs, resim_runs_);
     out.signature.assign(sig.data(), sig.data() + sig.size());
     const Eigen::VectorXd sp = project(sig);
     const double ss = sp.squaredNorm(), rs = rp.dot(sp);
@@ -490,7 +496,14 @@ void Pipeline::screen_and_select() {
       first = int(i);
   if (o_.fit_pairs && beyond_noise && first >= 0) {
     const CandidateOutcome b1 = screened[std::size_t(first)];
-    const double p_one = chi_square_p_value(b1.chi2, std::max(1, residual_items - int(k) - 1));
+    // Beyond noise as the conclusion judges the winner: its re-runs at its answer against the
+    // recordings (the anchored surrogate's chi-square can read lower than the runs' own)
+    double chi_one = 0;
+    int n_one = 0;
+    for (const ResidualRow& row : residual_rows(resim_at.at(b1.name)))
+      if (std::isfinite(row.z)) chi_one += row.z * row.z, ++n_one;
+    if (n_one == 0) chi_one = b1.chi2, n_one = residual_items;
+    const double p_one = chi_square_p_value(chi_one, std::max(1, n_one - int(k) - 1));
     const Interval I1 = intervals.at(b1.name);
     // the partner: the signature that best explains b1's residuals
     Eigen::MatrixXd Jb(Jk.rows(), Jk.cols() + 1);
@@ -502,16 +515,58 @@ void Pipeline::screen_and_select() {
       if (std::isfinite(z1[it])) r1[Eigen::Index(it)] = z1[it];
     auto project1 = [&](const Eigen::VectorXd& v) -> Eigen::VectorXd { return v - Jb * Jb.colPivHouseholderQr().solve(v); };
     const Eigen::VectorXd r1p = project1(r1);
+    // The partners' signatures are taken again at b1's answer, b1 on (its design-seed re-runs are
+    // the runs without the partner): there the free parameters, and so a mechanism's effect, can
+    // differ from the baseline's answer, where they may sit at a bound. Only where b1 leaves the
+    // recordings beyond noise: (C - 1) M S_d runs.
+    std::map<const Candidate*, Eigen::VectorXd> sig_at_b1;
+    const std::vector<std::size_t>& b1_runs = resim_at.at(b1.name);
+    if (p_one < o_.alpha) {
+      std::vector<Run> rb;
+      std::vector<std::pair<const Candidate*, std::size_t>> first_of;
+      for (const Screen& sc : screens) {
+        if (sc.c == I1.c || sc.c->discrete) continue;
+        first_of.emplace_back(sc.c, rb.size());
+        for (std::size_t j = 0; j < recs().size(); ++j)
+          for (std::uint64_t seed : design_seeds_)
+            for (std::size_t rr : b1_runs)
+              if (runs_[rr].j == j && runs_[rr].seed == seed) {
+                Run run;
+                run.j = j;
+                run.x = runs_[rr].x;
+                run.on = runs_[rr].on;
+                run.on.push_back({sc.c, sc.value});
+                run.seed = seed;
+                rb.push_back(run);
+                break;
+              }
+      }
+      if (!rb.empty()) {
+        const std::vector<std::size_t> ridx =
+            execute(rb, "pair partners at " + b1.name + "'s answer (" + std::to_string(first_of.size()) + " candidates)");
+        for (std::size_t q = 0; q < first_of.size(); ++q) {
+          const std::size_t end = q + 1 < first_of.size() ? first_of[q + 1].second : ridx.size();
+          const std::vector<std::size_t> with(ridx.begin() + long(first_of[q].second), ridx.begin() + long(end));
+          sig_at_b1[first_of[q].first] = signature_of(with, b1_runs);
+        }
+      }
+    }
     const Screen* partner = nullptr;
     double partner_gain = 0, partner_a = 0;
     for (const Screen& sc : screens) {
       if (sc.c == I1.c || sc.c->discrete) continue;
-      const CandidateOutcome* so = nullptr;
-      for (const CandidateOutcome& c : screened)
-        if (c.name == sc.c->name && c.members.empty()) so = &c;
-      if (!so || so->signature.size() != m) continue;
+      Eigen::VectorXd sig;
+      if (sig_at_b1.count(sc.c)) {
+        sig = sig_at_b1.at(sc.c);
+      } else {
+        const CandidateOutcome* so = nullptr;
+        for (const CandidateOutcome& c : screened)
+          if (c.name == sc.c->name && c.members.empty()) so = &c;
+        if (!so || so->signature.size() != m) continue;
+        sig = Eigen::VectorXd::Map(so->signature.data(), Eigen::Index(m));
+      }
       double g = 0;
-      const double a = best_amplitude(sc, project1(Eigen::VectorXd::Map(so->signature.data(), Eigen::Index(m))), r1p, g);
+      const double a = best_amplitude(sc, project1(sig), r1p, g);
       if (!partner || g > partner_gain) {
         partner = &sc;
         partner_gain = g;
@@ -520,7 +575,7 @@ void Pipeline::screen_and_select() {
     }
     if (p_one >= o_.alpha) {
       res_.notes.push_back("pairs: not fitted: " + b1.name + " alone brings the recordings within noise (chi-square " +
-                           fixed(b1.chi2, 1) + ", p = " + number_text(p_one, 2) + ")");
+                           fixed(chi_one, 1) + " re-run at its answer, p = " + number_text(p_one, 2) + ")");
     } else if (!partner || partner_gain < o_.min_aic_gain) {
       res_.notes.push_back("pairs: not fitted: " + b1.name + " leaves the recordings beyond noise (p = " + number_text(p_one, 2) +
                            "), but no other candidate's signature explains what it leaves" +
@@ -536,7 +591,7 @@ void Pipeline::screen_and_select() {
         if (partner->value >= I2.p_lo && partner->value <= I2.p_hi) I2.use = partner->runs;
       }
       const std::string pname = b1.name + "+" + I2.c->name;
-      say("pair: " + b1.name + " leaves chi-square " + fixed(b1.chi2, 1) + " (p = " + number_text(p_one, 2) + "); " +
+      say("pair: " + b1.name + " leaves chi-square " + fixed(chi_one, 1) + " re-run at its answer (p = " + number_text(p_one, 2) + "); " +
           I2.c->name + "'s signature explains " + fixed(partner_gain, 1) + " of it");
       std::vector<Run> pb;
       for (Eigen::Index r0 = 0; r0 < free_pts.runs(); ++r0)
