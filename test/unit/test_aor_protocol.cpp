@@ -336,7 +336,9 @@ TEST(AorRun, TinyFunnelFormsAPileAndStopsOnKineticEnergy) {
   EXPECT_EQ(r.metrics.at("terminated_on_ke"), 1.0);
   EXPECT_FALSE(has_warning(r, "max_time"));
   EXPECT_GT(r.metrics.at("discharge_end_time_s"), r.metrics.at("settle_end_time_s"));
-  EXPECT_EQ(r.metrics.at("particles_in_funnel") + r.metrics.at("particles_lost") + double(r.particles), 700.0);
+  EXPECT_EQ(r.metrics.at("particles_in_funnel") + r.metrics.at("particles_lost") + r.metrics.at("particles_in_flight") +
+                double(r.particles),
+            700.0);
   EXPECT_TRUE(r.measurement.crop_reduced);  // a 700-sphere pile is lower than 20 d50
   EXPECT_TRUE(has_warning(r, "measurement:"));
   for (const char* f : {"result.yaml", "config.yaml", "profile.csv", "section.csv"})
@@ -345,6 +347,33 @@ TEST(AorRun, TinyFunnelFormsAPileAndStopsOnKineticEnergy) {
   const AorResult back = read_aor_result_yaml(out + "/result.yaml");
   EXPECT_EQ(back.angle_deg, r.angle_deg);
   fs::remove_all(out);
+}
+
+// The same funnel cut by max_time while it discharges: the stream between the outlet and the pile
+// is not the pile: the grains in flight are counted apart, every grain is accounted for, and the
+// measured apex lies far below the outlet that the stream reaches up to.
+TEST(AorRun, StreamOfADischargingFunnelIsNotThePile) {
+  AorConfig c = tiny_cylinder(0.7, 0.5);
+  c.method = "funnel";
+  c.funnel_outlet_diameter = 0.021;
+  c.funnel_top_diameter = 0.06;
+  c.funnel_cone_height = 0.03;
+  c.funnel_cylinder_height = 0.0;
+  c.funnel_height = 0.08;  // a long fall: the stream thins out below the outlet
+  c.max_time = 0.3;        // mid-discharge (measured 2026-12-25: 268 in flight, 251 in the funnel)
+  const AorResult r = run_angle_of_repose(c);
+  ASSERT_TRUE(r.ok) << r.error;
+  std::printf("funnel cut at %.2f s: %.0f grains in flight, %.0f in the funnel, %zu in the pile, apex %.4f m\n",
+              r.simulated_time, r.metrics.at("particles_in_flight"), r.metrics.at("particles_in_funnel"), r.particles,
+              r.measurement.apex_z_m);
+  EXPECT_TRUE(has_warning(r, "max_time"));
+  EXPECT_GT(r.metrics.at("particles_in_funnel"), 0.0);  // still discharging
+  EXPECT_GT(r.metrics.at("particles_in_flight"), 10.0);
+  EXPECT_EQ(r.metrics.at("particles_in_funnel") + r.metrics.at("particles_lost") + r.metrics.at("particles_in_flight") +
+                double(r.particles),
+            700.0);
+  // the stream reaches up to the outlet (80 mm); the pile under it is a low mound
+  EXPECT_LT(r.measurement.apex_z_m, 0.5 * c.funnel_height);
 }
 
 namespace {

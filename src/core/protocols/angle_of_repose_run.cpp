@@ -477,9 +477,11 @@ class Runner {
     double mass = 0;
     std::vector<double> radial;
     if (!cylinder_) outlet_z_ = static_cast<ConeWall*>(funnel_.front())->axis_point().z();
-    // Grains in flight (touching nothing and moving: the stream below a funnel that has not
-    // emptied when run.max_time ends the run, a grain bouncing off the pile) are not the pile;
-    // kept, the stream's top would be taken for the apex and the crop band would follow it.
+    // Grains in flight are not the pile: moving faster than v_flight and either touching nothing
+    // (a grain bouncing off the pile, a thin stream) or falling, more down than sideways (a dense
+    // stream below a funnel that has not emptied when run.max_time ends the run; grains running
+    // down a slope of less than 45 deg stay). Kept, the stream's top would be taken for the apex
+    // and the crop band would follow it.
     const double v_flight = std::max(0.02, 0.25 * std::sqrt(2 * c_.gravity * d50_));
     std::size_t in_flight = 0;
     double tip = 0;  // of every grain out of the funnel, a stream's too (the clog check below)
@@ -498,7 +500,9 @@ class Runner {
       if (c.z() <= 0 || c.z() >= outlet_z_) continue;  // below the plate, or still in the funnel
       if (c.head<2>().norm() > plate_r_ + dmax_) continue;
       tip = std::max(tip, c.z());
-      if (!touches(i) && p.v[i].squaredNorm() > v_flight * v_flight) {
+      const Vec3& v = p.v[i];
+      const bool falling = -v.z() > v.head<2>().norm();
+      if (v.squaredNorm() > v_flight * v_flight && (falling || !touches(i))) {
         ++in_flight;
         continue;
       }
