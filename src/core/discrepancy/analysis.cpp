@@ -224,6 +224,13 @@ class Pipeline {
   // LOCO: per item its held-out z
   std::vector<double> heldout(const std::vector<ResponseModel>& models, const std::vector<bool>& have) const;
   std::vector<ResidualRow> residual_rows(const std::vector<std::size_t>& runs) const;
+  // Re-runs against the recordings: the chi-square of their rows' z, the residuals it counts and
+  // its p-value with n - (free parameters) - `added` degrees of freedom (the mechanisms' strengths).
+  struct RerunChi2 {
+    double chi2 = 0, p = 1;
+    int n = 0;
+  };
+  RerunChi2 rerun_chi2(const std::vector<ResidualRow>& rows, int added) const;
   std::size_t index_of(const std::string& id) const {
     for (std::size_t j = 0; j < recs().size(); ++j)
       if (recs()[j].id == id) return j;
@@ -500,6 +507,14 @@ double sum_sq(const std::vector<double>& z) {
   for (double v : z)
     if (std::isfinite(v)) s += v * v;
   return s;
+}
+
+Pipeline::RerunChi2 Pipeline::rerun_chi2(const std::vector<ResidualRow>& rows, int added) const {
+  RerunChi2 c;
+  for (const ResidualRow& row : rows)
+    if (std::isfinite(row.z)) c.chi2 += row.z * row.z, ++c.n;
+  c.p = chi_square_p_value(c.chi2, std::max(1, c.n - int(free_.size()) - added));
+  return c;
 }
 
 std::vector<ResidualRow> Pipeline::residual_rows(const std::vector<std::size_t>& runs) const {

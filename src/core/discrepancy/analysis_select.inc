@@ -498,12 +498,10 @@ void Pipeline::screen_and_select() {
     const CandidateOutcome b1 = screened[std::size_t(first)];
     // Beyond noise as the conclusion judges the winner: its re-runs at its answer against the
     // recordings (the anchored surrogate's chi-square can read lower than the runs' own)
-    double chi_one = 0;
-    int n_one = 0;
-    for (const ResidualRow& row : residual_rows(resim_at.at(b1.name)))
-      if (std::isfinite(row.z)) chi_one += row.z * row.z, ++n_one;
-    if (n_one == 0) chi_one = b1.chi2, n_one = residual_items;
-    const double p_one = chi_square_p_value(chi_one, std::max(1, n_one - int(k) - 1));
+    RerunChi2 one = rerun_chi2(residual_rows(resim_at.at(b1.name)), 1);
+    if (one.n == 0)  // every re-run failed: the fit's own chi-square
+      one = {b1.chi2, chi_square_p_value(b1.chi2, std::max(1, residual_items - int(k) - 1)), residual_items};
+    const double chi_one = one.chi2, p_one = one.p;
     const Interval I1 = intervals.at(b1.name);
     // the partner: the signature that best explains b1's residuals
     Eigen::MatrixXd Jb(Jk.rows(), Jk.cols() + 1);
@@ -732,9 +730,8 @@ void Pipeline::screen_and_select() {
         if (runs_[rr].j == j && runs_[rr].seed == design_seeds_.front() && runs_[rr].ok) cv = runs_[rr].curve;
       res_.after_curves.push_back(cv);
     }
-    std::vector<double> z;
-    for (const ResidualRow& row : res_.after) z.push_back(row.z);
-    res_.after_chi2 = sum_sq(z);
+    const RerunChi2 after = rerun_chi2(res_.after, int(on.size()));
+    res_.after_chi2 = after.chi2;
     res_.after_heldout_rms = w.heldout_rms;
     std::string fv;
     for (std::size_t i = 0; i < k; ++i) fv += ", " + free_[i].name + " " + number_text(w.free_values[i], 3);
@@ -752,9 +749,8 @@ void Pipeline::screen_and_select() {
                       fixed(res_.baseline_aic - w.aic, 1) + second + ".";
     // Re-run at its answer, does the winner bring the recordings within noise? If not, it explains
     // a part of the mismatch, and the reader must know that the rest is still unexplained.
-    const int n_after = int(std::count_if(z.begin(), z.end(), [](double v) { return std::isfinite(v); }));
-    const int added = int(on.size());
-    const double p_after = chi_square_p_value(res_.after_chi2, std::max(1, n_after - int(k) - added));
+    const int n_after = after.n;
+    const double p_after = after.p;
     if (n_after > 0 && p_after < o_.alpha)
       res_.conclusion += " Re-run at that answer the recordings stay beyond noise (chi-square " +
                          fixed(res_.after_chi2, 1) + " for " + std::to_string(n_after) + " residuals, p = " +

@@ -37,7 +37,7 @@
 // neighbours as they grow: a seam whose packing is a relaxed, not a prepared, one. The front
 // face of the newest copy is a cut with no ground ahead (the front wall touches only its outermost
 // grains): held, it stands in for that ground until the next copy comes, as the prepared bed's
-// grains ahead of the cut did; left free, the whole copy spread forward and settled into the gap
+// grains ahead of the cut did; left free, the whole copy spreads forward and settles into the gap
 // (bench/results/recycling/README.md). Grains touching the
 // moved end walls see a wall jump by one slab: the rear one leaves with its grains, the front one
 // moves away from grains that then lean on the inserted slab. The world's time step and grains'
