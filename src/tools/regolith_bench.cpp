@@ -468,7 +468,10 @@ int run(const Args& a) {
   CacheHeader h;
   if (a.clumps.empty()) load_cache(path, w, h);
   else load_clump_cache(path, a, w, h);
-  if (a.inner > 0) w.neighbors().set_inner_margin(a.inner);
+  if (a.inner > 0) {  // a margin by hand: the world's own choice of it (at list builds) off
+    w.settings().adaptive_inner_margin = false;
+    w.neighbors().set_inner_margin(a.inner);
+  }
   if (a.phases) w.settings().profile_phases = true;
   const long n = long(w.particles().size());
   const auto builds0 = w.neighbors().builds();

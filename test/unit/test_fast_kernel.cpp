@@ -488,6 +488,19 @@ TEST(EngineMachinery, ThreadCountsAgreeToRounding) {
   EXPECT_LT(worst, 1e-12);
 }
 
+// Every grain's identity, position, velocity and spin (and load, if asked) the same to the bit.
+::testing::AssertionResult same_grains(const World& a, const World& b, bool loads = false) {
+  const Particles& pa = a.particles();
+  const Particles& pb = b.particles();
+  if (pa.size() != pb.size()) return ::testing::AssertionFailure() << "particle counts differ";
+  for (std::size_t i = 0; i < pa.size(); ++i) {
+    if (pa.id[i] != pb.id[i]) return ::testing::AssertionFailure() << "row " << i << ": the ids differ";
+    if (pa.x[i] != pb.x[i] || pa.v[i] != pb.v[i] || pa.w[i] != pb.w[i] || (loads && pa.f[i] != pb.f[i]))
+      return ::testing::AssertionFailure() << "row " << i << " (id " << pa.id[i] << ") differs";
+  }
+  return ::testing::AssertionSuccess();
+}
+
 // The fused pass of World::step (drift, pairs and kick in one sweep) must give the bits of the
 // separate loops, at one, two and three threads (zones at thread boundaries, buffer reduction;
 // three: a middle thread with zones at both ends).
@@ -512,21 +525,14 @@ TEST(EngineMachinery, FusedPassGivesTheSameBits) {
     EXPECT_GT(a.reorders(), 0u);
     EXPECT_EQ(a.reorders(), b.reorders());
     EXPECT_EQ(a.touching_pairs(), b.touching_pairs());
-    const Particles& pa = std::as_const(a).particles();
-    const Particles& pb = std::as_const(b).particles();
-    for (std::size_t i = 0; i < pa.size(); ++i) {
-      ASSERT_EQ(pa.id[i], pb.id[i]);
-      ASSERT_EQ(pa.x[i], pb.x[i]) << "threads " << threads;
-      ASSERT_EQ(pa.v[i], pb.v[i]) << "threads " << threads;
-      ASSERT_EQ(pa.w[i], pb.w[i]) << "threads " << threads;
-      ASSERT_EQ(pa.f[i], pb.f[i]) << "threads " << threads;
-    }
+    ASSERT_TRUE(same_grains(a, b, true)) << "threads " << threads;
   }
 }
 
 // The wall loop's reach set (WorldSettings::wall_reach) skips only particles that no wall can
 // reach before the next list build: with walls that move (a piston coming down through the heap's
-// top, a bounded pin pushed across it, a side plane sliding along itself) and one switched off
+// top, a bounded pin pushed across it, a side plane sliding along itself, a tube shrinking onto
+// it) and one switched off
 // midway, every particle and every wall load must keep the bits of the loop that visits all rows.
 TEST(EngineMachinery, WallReachSetGivesTheSameBits) {
   // A still lattice of separate grains (no gravity: the list stands until a wall sets grains
@@ -553,10 +559,17 @@ TEST(EngineMachinery, WallReachSetGivesTheSameBits) {
       auto& piston = w->emplace_wall<PlaneWall>(Vec3(0, 0, 0.03), Vec3(0, 0, -1));
       piston.velocity = Vec3(0, 0, -3.0);  // reaches the top layer (11.5 mm) after 6 ms, the first to arrive
       auto& pin = w->emplace_wall<CylinderWall>(Vec3(-32e-3, 11e-3, 0), Vec3(0, 0, 1), 1.5e-3, false, 0.0, 0.02);
-      pin.velocity = Vec3(3.0, 0, 0);  // bounded (screened by its bounding sphere): meets the lattice after 10 ms
+      pin.velocity = Vec3(3.0, 0, 0);  // bounded (screened by its distance): meets the lattice after 10 ms
+      // a tube closing in on the still lattice (its radius, not its pose, moves the surface),
+      // from 1.2 mm beyond the corner grains (outside the first reach set): it meets them after
+      // 15 steps, before the piston's travel has the set made again, and stops at 20
+      auto& tube = w->emplace_wall<CylinderWall>(Vec3(11.25e-3, 11.25e-3, 0), Vec3(0, 0, 1), 17.86e-3, true, 0.0, 0.02);
+      tube.set_radial_velocity(-12.0);
     }
-    std::size_t met[4] = {0, 0, 0, 0};  // the most grains each wall touched at once
+    std::size_t met[5] = {0, 0, 0, 0, 0};  // the most grains each wall touched at once
     for (int k = 0; k < 170; ++k) {
+      if (k == 2)
+        for (World* w : {&a, &b}) static_cast<CylinderWall&>(*w->walls()[4]).set_radial_velocity(0);
       if (k == 100) a.walls()[2]->velocity = b.walls()[2]->velocity = Vec3::Zero();  // the piston stops 1 mm in
       if (k == 160) a.walls()[1]->enabled = b.walls()[1]->enabled = false;
       a.run(10);
@@ -569,16 +582,37 @@ TEST(EngineMachinery, WallReachSetGivesTheSameBits) {
     }
     EXPECT_GT(met[2], 10u) << "the piston met too few grains";
     EXPECT_GT(met[3], 2u) << "the pin met too few grains";
+    EXPECT_GT(met[4], 2u) << "the tube met too few grains";
     EXPECT_GT(std::as_const(a).neighbors().builds(), 1u) << "the walls set no grain moving";
-    const Particles& pa = std::as_const(a).particles();
-    const Particles& pb = std::as_const(b).particles();
-    ASSERT_EQ(pa.size(), pb.size());
-    for (std::size_t i = 0; i < pa.size(); ++i) {
-      ASSERT_EQ(pa.id[i], pb.id[i]);
-      ASSERT_EQ(pa.x[i], pb.x[i]) << "threads " << threads;
-      ASSERT_EQ(pa.v[i], pb.v[i]) << "threads " << threads;
-      ASSERT_EQ(pa.w[i], pb.w[i]) << "threads " << threads;
+    ASSERT_TRUE(same_grains(a, b)) << "threads " << threads;
+  }
+}
+
+// A falling stream (a heap thrown down onto its floor at 1.5 m/s) makes the list stand only
+// some tens of steps: the inner margin must grow to the whole skin (World::choose_inner_margin),
+// so that the inner list is rebuilt far less often, and the grains keep the bits of the fixed
+// fifth-of-the-skin margin, at one and two threads.
+TEST(EngineMachinery, InnerMarginFollowsTheListAndKeepsTheBits) {
+  for (int threads : {1, 2}) {
+    World a, b;
+    for (World* w : {&a, &b}) {
+      build_heap(*w, threads, true, 1200);
+      w->settings().adaptive_inner_margin = w == &a;
+      for (auto& v : w->particles().v) v.z() -= 1.5;
     }
+    const double skin = a.neighbors().skin();
+    double widest = 0;
+    for (int k = 0; k < 40; ++k) {
+      a.run(10);
+      b.run(10);
+      widest = std::max(widest, std::as_const(a).neighbors().inner_margin());
+      ASSERT_EQ(std::as_const(b).neighbors().inner_margin(), 0.2 * skin);
+      ASSERT_EQ(a.walls()[0]->force, b.walls()[0]->force) << "threads " << threads << " step " << a.steps();
+    }
+    EXPECT_EQ(widest, skin) << "threads " << threads;
+    EXPECT_GT(std::as_const(b).neighbors().builds(), 10u) << "the stream did not move the list";
+    EXPECT_LT(2 * std::as_const(a).neighbors().inner_builds(), std::as_const(b).neighbors().inner_builds());
+    ASSERT_TRUE(same_grains(a, b)) << "threads " << threads;
   }
 }
 

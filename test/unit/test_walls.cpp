@@ -6,7 +6,9 @@
 
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <map>
+#include <memory>
 #include <random>
 #include <set>
 
@@ -16,6 +18,7 @@
 #include "geometry/cylinder_wall.hpp"
 #include "geometry/mesh_io.hpp"
 #include "geometry/mesh_wall.hpp"
+#include "world/wall_screen.hpp"
 #include "world/world.hpp"
 
 using namespace regolith;
@@ -343,6 +346,70 @@ TEST(ConeWall, SurfaceAndMotion) {
 }
 
 // ================================================================ mesh geometry
+
+// The world's screen of a surface of revolution (world/wall_screen.hpp) may skip a sphere only if
+// the wall's own search finds nothing for it, and should skip every sphere clearly out of reach.
+// Spheres scattered around cylinders (bounded, unbounded, inside, outside) and cones (a funnel, a
+// tip, an apex), tilted and off the origin: each contact find_contacts reports must pass the
+// screen; each sphere whose distance from the surface, taken independently as the least over
+// 20,001 points of the generatrix (or over the axis for a cylinder), exceeds r + range by more
+// than the sampling's error must fail it. A bounding sphere, which holds a funnel's whole
+// charge, would pass most of these.
+TEST(WallScreen, RevolutionScreenIsExactForCylindersAndCones) {
+  const Vec3 axis = Vec3(0.2, -0.3, 1.0).normalized(), p0(0.01, -0.02, 0.03);
+  std::vector<std::unique_ptr<Wall>> walls;
+  walls.push_back(std::make_unique<CylinderWall>(p0, axis, 0.015, true, -0.01, 0.02));
+  walls.push_back(std::make_unique<CylinderWall>(p0, axis, 0.004, false, 0.0, 0.03));
+  walls.push_back(std::make_unique<CylinderWall>(p0, axis, 0.01, true));
+  walls.push_back(std::make_unique<ConeWall>(p0, axis, 0.0, 0.005, 0.03, 0.02, true));
+  walls.push_back(std::make_unique<ConeWall>(p0, axis, 0.0, 0.0, 0.02, 0.008, false));
+  walls.push_back(std::make_unique<ConeWall>(p0, -axis, -0.01, 0.012, 0.01, 0.003, true));
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1, 1), ur(0.3e-3, 1.5e-3);
+  const Vec3 e1 = axis.unitOrthogonal(), e2 = axis.cross(e1);
+  for (std::size_t k = 0; k < walls.size(); ++k) {
+    const Wall& w = *walls[k];
+    const WallScreen s = screen_of(w);
+    ASSERT_TRUE(s.revolution) << "wall " << k;
+    Wall::RevolutionProfile rp;
+    ASSERT_TRUE(w.revolution_profile(rp));
+    const bool bounded = std::isfinite(rp.z0) && std::isfinite(rp.z1);
+    const double zlo = bounded ? rp.z0 : -0.03, zhi = bounded ? rp.z1 : 0.03;
+    const double rmax = std::max(rp.r0, rp.r1);
+    int touched = 0, skipped = 0;
+    for (int q = 0; q < 4000; ++q) {
+      // (t, rho, phi) around the wall, dense near the surface
+      const double t = zlo + (zhi - zlo) * (0.5 + 0.6 * u(rng));
+      const double rho = std::abs(rmax * (0.5 + 0.6 * u(rng)));
+      const double phi = 3.14159 * u(rng);
+      const Vec3 x = rp.point + t * rp.axis + rho * (std::cos(phi) * e1 + std::sin(phi) * e2);
+      const double r = ur(rng), range = q % 2 ? 0.0 : 2e-4;
+      // the distance, independently: the least over points of the generatrix
+      double d2 = std::numeric_limits<double>::infinity();
+      if (!bounded) {
+        d2 = (rho - rp.r0) * (rho - rp.r0);
+      } else {
+        for (int m = 0; m <= 20000; ++m) {
+          const double f = m / 20000.0, z = rp.z0 + f * (rp.z1 - rp.z0), rr = rp.r0 + f * (rp.r1 - rp.r0);
+          d2 = std::min(d2, (t - z) * (t - z) + (rho - rr) * (rho - rr));
+        }
+      }
+      const double step = bounded ? std::hypot(rp.z1 - rp.z0, rp.r1 - rp.r0) / 20000 : 0;
+      const bool passes = s.reaches(x, r, range);
+      if (!touch(w, x, r, range).empty()) {
+        ++touched;
+        ASSERT_TRUE(passes) << "wall " << k << " sphere " << q << ": the wall finds a contact the screen skips";
+      }
+      if (std::sqrt(d2) > r + range + step + 1e-12) {
+        ++skipped;
+        ASSERT_FALSE(passes) << "wall " << k << " sphere " << q << ": out of reach by "
+                             << std::sqrt(d2) - r - range << " m but not screened out";
+      }
+    }
+    EXPECT_GT(touched, 100) << "wall " << k;
+    EXPECT_GT(skipped, 1000) << "wall " << k;
+  }
+}
 
 TEST(MeshWall, SingleTriangleFaceEdgeVertex) {
   SurfaceMesh m;

@@ -123,6 +123,11 @@ void ConeWall::apply_motion(const Vec3& translation, const Quat& rotation, const
   ref_ = (ref_ - ref_.dot(axis_) * axis_).normalized();
 }
 
+bool ConeWall::revolution_profile(RevolutionProfile& out) const {
+  out = {point_, axis_, zb_, rb_, zt_, rt_};
+  return true;
+}
+
 bool ConeWall::bounding_sphere(Vec3& centre, double& radius) const {
   centre = point_ + 0.5 * (zb_ + zt_) * axis_;
   radius = std::hypot(std::max(rb_, rt_), 0.5 * (zt_ - zb_));

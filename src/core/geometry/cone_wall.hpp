@@ -41,6 +41,7 @@ class ConeWall : public Wall {
   bool inside() const { return inside_; }
   double radius_at(double z) const;  // along the generatrix line, z measured from axis_point
   bool bounding_sphere(Vec3& centre, double& radius) const override;
+  bool revolution_profile(RevolutionProfile& out) const override;  // its generatrix
 
  protected:
   void apply_motion(const Vec3& translation, const Quat& rotation, const Vec3& pivot) override;

@@ -124,6 +124,11 @@ bool CylinderWall::bounding_sphere(Vec3& centre, double& radius) const {
   return true;
 }
 
+bool CylinderWall::revolution_profile(RevolutionProfile& out) const {
+  out = {point_, axis_, z0_, radius_, z1_, radius_};
+  return true;
+}
+
 bool CylinderWall::record_body_shape() {
   const Quat inv = orientation.conjugate();
   body_point_ = inv * (point_ - origin);

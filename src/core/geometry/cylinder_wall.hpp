@@ -31,6 +31,7 @@ class CylinderWall : public Wall {
   void advance(double dt) override;                 // rigid motion, then radius += rate * dt
   Vec3 velocity_at(const Vec3& p) const override;  // rigid velocity + radial rate * radial unit
   bool bounding_sphere(Vec3& centre, double& radius) const override;  // bounded at both ends only
+  bool revolution_profile(RevolutionProfile& out) const override;  // the lateral surface, rims included
 
   double radius() const { return radius_; }
   void set_radius(double r);  // > 0

@@ -68,6 +68,20 @@ class Wall {
     (void)radius;
     return false;
   }
+  // The wall as a surface of revolution, for the world's screen of far particles: the segment
+  // from (z0, r0) to (z1, r1) of the meridian half-plane (z along the unit `axis` from `point`, r
+  // the distance from the axis) swept about the axis. A bounding sphere holds a funnel's or a
+  // cell's whole charge; this gives the exact distance. The contract: find_contacts reports nothing
+  // for a sphere whose centre lies at least r + range from that surface. z0 = -inf and z1 = +inf
+  // are allowed when r0 == r1 (an unbounded cylinder).
+  struct RevolutionProfile {
+    Vec3 point = Vec3::Zero(), axis = Vec3::UnitZ();
+    double z0 = 0, r0 = 0, z1 = 0, r1 = 0;
+  };
+  virtual bool revolution_profile(RevolutionProfile& out) const {
+    (void)out;
+    return false;
+  }
   // Contact history across features: when a grain's contact moves from feature `from` to a
   // feature `to` the same step (sliding across a mesh edge from one triangle to the next, from a
   // wheel's rim onto a grouser), the world carries the friction and rolling springs over if the

@@ -257,6 +257,11 @@ class Runner {
   // (bonds included), neighbour lists.
   void init_world() {
     w_.settings().time_step = c_.time_step;
+    // The growth's rebuild budget (scale_radii: 0.05 skin of growth per list) is counted against
+    // the inner list's default margin, which a wider margin would change the contacts of, so the
+    // margin stays fixed here (World::choose_inner_margin widens it where lists stand briefly,
+    // as they do while the radii grow).
+    w_.settings().adaptive_inner_margin = false;
     w_.initialise();
     if (bonds_ && bonds_->intact() > 0) {
       const double tb = c_.time_step_safety * bonds_->critical_time_step(w_.particles());

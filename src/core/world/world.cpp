@@ -621,27 +621,33 @@ std::size_t World::pair_rows_batched(const HertzMindlinCoeffs& c, long lo, long 
   return touching;
 }
 
-bool World::update_wall_reach(const std::vector<WallPlaneScreen>& planes) {
+bool World::update_wall_reach(const std::vector<WallScreen>& planes) {
   WallReach& r = wall_reach_;
   const std::size_t nw = walls_.size(), n = p_.size();
   const std::vector<Vec3>& xb = nlist_.build_positions();
   int screens = 0;
   for (std::size_t k = 0; k < nw; ++k)
     if (walls_[k]->enabled) {
-      if (!(planes[k].plane || planes[k].sphere)) return r.valid = false;
+      if (!planes[k].any()) return r.valid = false;
       ++screens;
     }
   if (!settings_.wall_reach || screens > 8 || xb.size() != n || n == 0) return r.valid = false;
   bool same = r.valid && r.builds == nlist_.builds() && r.n == n && r.gap == gap_ && r.walls.size() == nw;
   for (std::size_t k = 0; k < nw && same; ++k) {
-    const WallPlaneScreen &a = r.screens[k], &b = planes[k];
+    const WallScreen &a = r.screens[k], &b = planes[k];
     same = r.walls[k] == walls_[k].get() && bool(r.enabled[k]) == walls_[k]->enabled && a.plane == b.plane &&
-           a.sphere == b.sphere;
+           a.revolution == b.revolution && a.sphere == b.sphere;
     if (!same || !walls_[k]->enabled) continue;
     double travel = 0;  // how much nearer the wall can have come to any point since the set was made
     if (b.plane) {
       same = a.nx == b.nx && a.ny == b.ny && a.nz == b.nz;  // a turned plane: make the set again
       travel = std::abs((b.px - a.px) * b.nx + (b.py - a.py) * b.ny + (b.pz - a.pz) * b.nz);
+    } else if (b.revolution) {
+      // a turned axis or a new extent: make the set again; else the axis point's shift and the
+      // radii's changes bound how much nearer the surface came
+      same = a.ux == b.ux && a.uy == b.uy && a.uz == b.uz && a.z0 == b.z0 && a.z1 == b.z1;
+      travel = std::sqrt((b.ax - a.ax) * (b.ax - a.ax) + (b.ay - a.ay) * (b.ay - a.ay) + (b.az - a.az) * (b.az - a.az)) +
+               std::max(std::abs(b.r0 - a.r0), std::abs(b.r1 - a.r1));
     } else {
       travel = std::sqrt((b.cx - a.cx) * (b.cx - a.cx) + (b.cy - a.cy) * (b.cy - a.cy) + (b.cz - a.cz) * (b.cz - a.cz)) +
                std::abs(b.radius - a.radius);
@@ -678,7 +684,7 @@ bool World::update_wall_reach(const std::vector<WallPlaneScreen>& planes) {
   return r.valid = true;
 }
 
-void World::wall_forces_range(long lo, long hi, int tid, const WallPlaneScreen* planes,
+void World::wall_forces_range(long lo, long hi, int tid, const WallScreen* planes,
                               const HertzMindlinCoeffs* fast, const std::vector<std::uint32_t>* reach) {
   const std::size_t nw = walls_.size();
   if (nw == 0) return;
@@ -697,19 +703,17 @@ void World::wall_forces_range(long lo, long hi, int tid, const WallPlaneScreen* 
   Vec3* wf = wall_f_.data() + std::size_t(tid) * nw;
   Vec3* wt = wall_t_.data() + std::size_t(tid) * nw;
   std::size_t* wc = wall_c_.data() + std::size_t(tid) * nw;
-  // A plane's screen is PlaneWall::find_contacts' own test, inline (most particles are far from
-  // every plane); outside a bounded wall's sphere by more than the reach, find_contacts could find
-  // nothing (every contact point lies on the surface, within the radius plus the reach of the
-  // centre): skipping either changes no bit.
-  auto screened_out = [&](const WallPlaneScreen& ps, const Vec3& x, double r) { return !ps.reaches(x, r, gap_); };
-  // The enabled walls, when all are planes or bounded, screened together (else every particle
-  // goes through).
-  WallPlaneScreen scr[8];
+  // A wall's screen (world/wall_screen.hpp) skips only particles its find_contacts would find
+  // nothing for: skipping them changes no bit.
+  auto screened_out = [&](const WallScreen& ps, const Vec3& x, double r) { return !ps.reaches(x, r, gap_); };
+  // The enabled walls, when every one has a screen, screened together (else every particle goes
+  // through).
+  WallScreen scr[8];
   int nscr = 0;
   bool screenable = true;
   for (std::size_t k = 0; k < nw; ++k) {
     if (!walls_[k]->enabled) continue;
-    if (!(planes[k].plane || planes[k].sphere) || nscr == 8) screenable = false;
+    if (!planes[k].any() || nscr == 8) screenable = false;
     else scr[nscr++] = planes[k];
   }
   // history carried to an adjacent feature (Wall::features_adjacent) is taken from each old
@@ -1016,21 +1020,8 @@ void World::compute_forces(bool kick, bool fused) {
   wall_f_.assign(std::size_t(T) * nw, Vec3::Zero());
   wall_t_.assign(std::size_t(T) * nw, Vec3::Zero());
   wall_c_.assign(std::size_t(T) * nw, 0);
-  std::vector<WallPlaneScreen> planes(nw);
-  for (std::size_t k = 0; k < nw; ++k) {
-    WallPlaneScreen& ps = planes[k];
-    Vec3 c;
-    double rad;
-    if (const auto* pw = dynamic_cast<const PlaneWall*>(walls_[k].get())) {
-      ps.plane = true;
-      ps.px = pw->point().x(), ps.py = pw->point().y(), ps.pz = pw->point().z();
-      ps.nx = pw->normal().x(), ps.ny = pw->normal().y(), ps.nz = pw->normal().z();
-    } else if (walls_[k]->bounding_sphere(c, rad)) {
-      ps.sphere = true;
-      ps.cx = c.x(), ps.cy = c.y(), ps.cz = c.z(), ps.radius = rad;
-    }
-    ps.follows = walls_[k]->history_follows();
-  }
+  std::vector<WallScreen> planes(nw);
+  for (std::size_t k = 0; k < nw; ++k) planes[k] = screen_of(*walls_[k]);
   const std::vector<std::uint32_t>* reach = update_wall_reach(planes) ? &wall_reach_.rows : nullptr;
   const ContactModel& cm = model_;
   const bool fast = hertz_mindlin_fast_path(cm) && !need_k_lin_ && gap_ == 0 && !settings_.force_general_kernel;
@@ -1365,6 +1356,7 @@ void World::step() {
       sort_particles();
     lap(phases_.sort);
     nlist_.build(p_);
+    choose_inner_margin();
     lap(phases_.list);
   }
   if (moved_inner || !nlist_.inner_valid()) nlist_.build_inner(p_);
@@ -1394,6 +1386,29 @@ void World::step() {
   time_ += dt;
   ++steps_;
   if (bodies_ || stability_flag_) check_stability();
+}
+
+// The inner list (the pairs within a margin of touching) is rebuilt whenever a grain has moved
+// half its margin, the list whenever one has moved half the skin: both as often as the fastest
+// grain allows. Each inner rebuild looks at every pair of the list and takes a step out of the
+// fused pass; a small margin keeps the pairs screened per step few. Where grains are slow (a
+// bed, a settling heap) the list stands hundreds of steps and a fifth of the skin costs little;
+// in a falling stream (a funnel's discharge) it stands some tens and the inner list would be
+// rebuilt every few steps: there the margin grows, up to the skin (every pair of the list, no
+// rebuild of its own), so that the inner list stands about kInnerSteps steps. Which pairs the
+// force loop screens changes, not which touch nor their order: the same bits, as long as radii
+// do not grow between list builds (a grown pair can touch before its inner rebuild, earlier or
+// later with another margin; WorldSettings::adaptive_inner_margin).
+void World::choose_inner_margin() {
+  constexpr double kInnerSteps = 32, kQuiet = 0.2;  // kQuiet: NeighborList's default fraction
+  const double stood = double(steps_ - list_built_at_);
+  list_built_at_ = steps_;
+  const double f = !settings_.adaptive_inner_margin
+                       ? 0.0
+                       : std::clamp(kInnerSteps / std::max(stood, 1.0), kQuiet, 1.0);
+  if (f == inner_fraction_) return;
+  inner_fraction_ = f;
+  nlist_.set_inner_margin(f * nlist_.skin());  // (0: the list's default)
 }
 
 // The kick of compute_forces(true), run after the force hooks: second half kick of velocity

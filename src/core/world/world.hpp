@@ -16,6 +16,7 @@
 #include "neighbor/neighbor_list.hpp"
 #include "world/body_dynamics.hpp"
 #include "world/force_hook.hpp"
+#include "world/wall_screen.hpp"
 #include "base/particles.hpp"
 
 namespace regolith {
@@ -49,6 +50,13 @@ struct WorldSettings {
   // (World::WallReach), not every particle every step. The same bits either way; off only to
   // measure or test it.
   bool wall_reach = true;
+  // The inner list's margin follows how long the list stands (World::choose_inner_margin): from
+  // a fifth of the skin where grains are slow up to the whole skin in a falling stream. The same
+  // bits either way while radii stay as they are (a protocol that grows them between list builds,
+  // as the triaxial preparation does, budgets its rebuilds against a fixed margin and turns this
+  // off); off also to measure or test it, or to keep a margin set on the list by hand
+  // (NeighborList::set_inner_margin), which the next list build would otherwise replace.
+  bool adaptive_inner_margin = true;
   // Time the phases of each step (World::phase_times()). The fused pass interleaves drift,
   // forces and kick, so a profiled step takes the plain loops (the same bits, somewhat slower).
   bool profile_phases = false;
@@ -234,30 +242,11 @@ class World {
   void sort_particles();
   void prepare_partition();
   void derive_partition_windows();  // from row_bounds_ and the list: buffers, window_, zones_
-  struct WallPlaneScreen {  // a PlaneWall's plane, to skip far particles without a virtual call
-    bool plane = false;
-    double px = 0, py = 0, pz = 0, nx = 0, ny = 0, nz = 0;
-    // any other bounded wall: its bounding sphere (Wall::bounding_sphere), same purpose
-    bool sphere = false;
-    double cx = 0, cy = 0, cz = 0, radius = 0;
-    bool follows = false;  // Wall::history_follows(): carry history to adjacent features
-    // Whether the sphere (x, r) can touch the wall within `gap` after either has moved up to
-    // `margin` nearer: false only for a plane it lies beyond or behind, or a bounded wall's
-    // sphere it lies outside (with margin 0, exactly what the wall's own contact search finds
-    // nothing for); true for a wall with neither screen.
-    bool reaches(const Vec3& x, double r, double gap, double margin = 0) const {
-      if (plane) {
-        const double d = (x.x() - px) * nx + (x.y() - py) * ny + (x.z() - pz) * nz;
-        return d - r < gap + margin && d >= -r - margin;
-      }
-      if (!sphere) return true;
-      const double dx = x.x() - cx, dy = x.y() - cy, dz = x.z() - cz;
-      const double reach = radius + r + gap + margin;
-      return dx * dx + dy * dy + dz * dz <= reach * reach * (1 + 1e-12);
-    }
-  };
+  // The inner list's margin, chosen at each list build from the steps the last list stood
+  // (world.cpp; WorldSettings::adaptive_inner_margin).
+  void choose_inner_margin();
   // The rows that may touch a wall before the next list build: every particle whose position at
-  // the build lies within reach of a wall's screen (plane or bounding sphere, as the walls stood
+  // the build lies within reach of a wall's screen (world/wall_screen.hpp, as the walls stood
   // when the set was made) by the list's rebuild distance, one step's largest travel and an
   // allowance for the walls' own travel, plus every particle holding wall history. The others
   // would be screened out one by one (wall_forces_range): skipping them as a set changes no bit.
@@ -271,15 +260,15 @@ class World {
     double gap = 0, allowance = 0;
     std::vector<const Wall*> walls;
     std::vector<char> enabled;
-    std::vector<WallPlaneScreen> screens;  // the walls' screens when made
+    std::vector<WallScreen> screens;  // the walls' screens when made
   };
   // Whether every enabled wall has a screen (and at most eight do); then wall_reach_ is made
   // valid for this evaluation and its rows are what wall_forces_range visits.
-  bool update_wall_reach(const std::vector<WallPlaneScreen>& planes);
+  bool update_wall_reach(const std::vector<WallScreen>& planes);
   // fast: the Hertz-Mindlin coefficients per material pair when the fast path applies (the same
   // law as the general kernel, written out), else null. reach: the rows to visit (ascending;
   // null: all of [lo, hi)).
-  void wall_forces_range(long lo, long hi, int tid, const WallPlaneScreen* planes, const HertzMindlinCoeffs* fast,
+  void wall_forces_range(long lo, long hi, int tid, const WallScreen* planes, const HertzMindlinCoeffs* fast,
                          const std::vector<std::uint32_t>* reach);
   // Rows [lo, hi) of thread tid, whose own particles are [own_lo, own_hi): partners outside
   // those go to the thread's buffer.
@@ -336,6 +325,8 @@ class World {
   bool predicted_ = false;
   int next_build_ = 1, next_inner_ = 1;
   std::uint64_t fused_steps_ = 0, prediction_misses_ = 0;
+  double inner_fraction_ = 0;       // the inner margin / skin set last (0: the list's default)
+  std::uint64_t list_built_at_ = 0;  // steps_ at the last list build in step()
   std::size_t ring_rows_ = 0;
   PhaseTimes phases_;
   double dt_ = 0, time_ = 0, gap_ = 0;
