@@ -231,6 +231,10 @@ class Pipeline {
     int n = 0;
   };
   RerunChi2 rerun_chi2(const std::vector<ResidualRow>& rows, int added) const;
+  // The p-value of a chi-square over n residuals, less the free parameters and `added`.
+  double chi2_p(double chi2, int n, int added) const {
+    return chi_square_p_value(chi2, std::max(1, n - int(free_.size()) - added));
+  }
   std::size_t index_of(const std::string& id) const {
     for (std::size_t j = 0; j < recs().size(); ++j)
       if (recs()[j].id == id) return j;
@@ -513,7 +517,7 @@ Pipeline::RerunChi2 Pipeline::rerun_chi2(const std::vector<ResidualRow>& rows, i
   RerunChi2 c;
   for (const ResidualRow& row : rows)
     if (std::isfinite(row.z)) c.chi2 += row.z * row.z, ++c.n;
-  c.p = chi_square_p_value(c.chi2, std::max(1, c.n - int(free_.size()) - added));
+  c.p = chi2_p(c.chi2, c.n, added);
   return c;
 }
 

@@ -500,7 +500,7 @@ void Pipeline::screen_and_select() {
     // recordings (the anchored surrogate's chi-square can read lower than the runs' own)
     RerunChi2 one = rerun_chi2(residual_rows(resim_at.at(b1.name)), 1);
     if (one.n == 0)  // every re-run failed: the fit's own chi-square
-      one = {b1.chi2, chi_square_p_value(b1.chi2, std::max(1, residual_items - int(k) - 1)), residual_items};
+      one = {b1.chi2, chi2_p(b1.chi2, residual_items, 1), residual_items};
     const double chi_one = one.chi2, p_one = one.p;
     const Interval I1 = intervals.at(b1.name);
     // the partner: the signature that best explains b1's residuals
