@@ -348,9 +348,27 @@ TEST(Checkpoint, ClumpsRestartBitForBit) {
     EXPECT_EQ(ca.state(i).L, cc.state(i).L);
     EXPECT_EQ(ca.state(i).q.coeffs(), cc.state(i).q.coeffs());
   }
-  auto spheres_only = make_clump_world(false);  // the same set-up without clumps: refused
+  // A world configured without clumps (materials and walls, free spheres that the restore
+  // replaces) takes them back from the file's composition and continues the same.
+  auto spheres_only = make_clump_world(false);
+  restore_checkpoint(*spheres_only, file.string());
+  ASSERT_NE(dynamic_cast<const ClumpSet*>(spheres_only->body_dynamics()), nullptr);
+  spheres_only->run(200);
+  expect_identical(*a, *spheres_only);
+  const auto& cs = dynamic_cast<const ClumpSet&>(*spheres_only->body_dynamics());
+  ASSERT_EQ(ca.bodies(), cs.bodies());
+  for (std::size_t i = 0; i < ca.bodies(); ++i) {
+    EXPECT_EQ(ca.state(i).x, cs.state(i).x);
+    EXPECT_EQ(ca.state(i).q.coeffs(), cs.state(i).q.coeffs());
+    EXPECT_EQ(ca.template_of(i), cs.template_of(i));
+    EXPECT_EQ(ca.mass(i), cs.mass(i));
+  }
+  // A world whose clumps are not the saved ones is refused.
+  auto more = make_clump_world();
+  ClumpSet& extra = ClumpSet::of(*more);
+  extra.add(*more, 0, 0, Vec3(0, 0, 0.05));
   try {
-    restore_checkpoint(*spheres_only, file.string());
+    restore_checkpoint(*more, file.string());
     FAIL();
   } catch (const CheckpointError& e) {
     EXPECT_NE(std::string(e.what()).find("clumps"), std::string::npos) << e.what();

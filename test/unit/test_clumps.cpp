@@ -438,6 +438,84 @@ TEST(ClumpDynamics, StateRestoreReplaysExactly) {
   EXPECT_EQ(xa, w.particles().x);
 }
 
+// Removing bodies (a levelled bed, a trimmed pile): the kept bodies are renumbered and move on
+// to the bit as they would have: three clumps and a free sphere in free flight, far apart, in
+// two identical worlds; one loses its first and last clump, and its middle clump follows its
+// twin's exactly. In a settled heap the bodies above a height go with all their members and
+// the rest stay rigid.
+TEST(ClumpDynamics, RemovingBodiesKeepsTheOthersToTheBit) {
+  auto build = [](World& w) {
+    ClumpSet& cs = ClumpSet::of(w);
+    const int t = cs.add_template(ClumpTemplate::from_spheres(
+        "trio", {Vec3(0, 0, 0), Vec3(1.5e-3, 0, 0), Vec3(0.4e-3, 1.2e-3, 0)}, {1e-3, 0.9e-3, 0.8e-3}));
+    cs.add(w, t, 0, Vec3(0, 0, 0), Quat::Identity(), Vec3(0.1, 0, 0), Vec3(3, -7, 11));
+    w.add_sphere(Vec3(0, 0.05, 0), 1e-3, 0, Vec3(0, 0, 0.2));
+    cs.add(w, t, 0, Vec3(0.05, 0, 0), Quat(0.5, 0.5, 0.5, 0.5), Vec3::Zero(), Vec3(0, 20, 1));
+    cs.add(w, t, 0, Vec3(0.1, 0, 0), Quat::Identity(), Vec3(0, 0.3, 0), Vec3(1, 2, 3));
+    w.settings().time_step = 1e-5;
+    w.initialise();
+  };
+  World a = clump_world(Vec3(0, 0, -1.62)), b = clump_world(Vec3(0, 0, -1.62));
+  build(a);
+  build(b);
+  a.run(100);
+  b.run(100);
+  ClumpSet& ca = ClumpSet::of(a);
+  const ClumpSet& cb = ClumpSet::of(b);
+  EXPECT_EQ(ca.remove_if(a, [](std::size_t) { return false; }), 0u);
+  EXPECT_EQ(ca.remove_if(a, [](std::size_t k) { return k != 1; }), 2u);
+  ASSERT_EQ(ca.bodies(), 1u);
+  ASSERT_EQ(a.particles().size(), 4u);  // the free sphere and the kept clump's three members
+  int members = 0;
+  for (std::size_t i = 0; i < a.particles().size(); ++i) {
+    EXPECT_TRUE(a.particles().body[i] == -1 || a.particles().body[i] == 0);
+    members += a.particles().body[i] == 0;
+  }
+  EXPECT_EQ(members, 3);
+  a.run(300);
+  b.run(300);
+  EXPECT_EQ(ca.state(0).x, cb.state(1).x);
+  EXPECT_EQ(ca.state(0).v, cb.state(1).v);
+  EXPECT_EQ(ca.state(0).q.coeffs(), cb.state(1).q.coeffs());
+  EXPECT_EQ(ca.state(0).L, cb.state(1).L);
+  for (std::size_t i : ca.members(0)) EXPECT_EQ(a.particles().body[i], 0);
+
+  // A settled heap of clumps in a box: the bodies whose centre lies above a height leave whole.
+  World h = clump_world(Vec3(0, 0, -9.81));
+  h.emplace_wall<PlaneWall>(Vec3::Zero(), Vec3::UnitZ());
+  h.emplace_wall<PlaneWall>(Vec3(-6e-3, 0, 0), Vec3::UnitX());
+  h.emplace_wall<PlaneWall>(Vec3(6e-3, 0, 0), -Vec3::UnitX());
+  h.emplace_wall<PlaneWall>(Vec3(0, -6e-3, 0), Vec3::UnitY());
+  h.emplace_wall<PlaneWall>(Vec3(0, 6e-3, 0), -Vec3::UnitY());
+  ClumpSet& hs = ClumpSet::of(h);
+  const int duo = hs.add_template(ClumpTemplate::from_spheres("duo", {Vec3(-0.6e-3, 0, 0), Vec3(0.6e-3, 0, 0)}, {1e-3, 1e-3}));
+  int k = 0;
+  for (int layer = 0; layer < 6; ++layer)
+    for (int j = -1; j <= 1; ++j)
+      for (int i = -1; i <= 1; ++i, ++k)
+        hs.add(h, duo, 0, Vec3(i * 3.6e-3, j * 3.6e-3, 1.2e-3 + layer * 2.4e-3),
+               Quat(Eigen::AngleAxisd(0.9 * k, Vec3(0.2, 0.4, 1).normalized())));
+  h.initialise();
+  h.run(std::uint64_t(0.1 / h.dt()));
+  const double cut = 6e-3;
+  std::size_t above = 0;
+  for (std::size_t c = 0; c < hs.bodies(); ++c) above += hs.state(c).x.z() > cut;
+  ASSERT_GT(above, 3u);
+  ASSERT_LT(above, hs.bodies() - 3);
+  const std::size_t before = hs.bodies();
+  EXPECT_EQ(hs.remove_if(h, [&](std::size_t c) { return hs.state(c).x.z() > cut; }), above);
+  ASSERT_EQ(hs.bodies(), before - above);
+  EXPECT_EQ(h.particles().size(), 2 * hs.bodies());
+  h.run(2000);
+  for (std::size_t c = 0; c < hs.bodies(); ++c) {
+    const auto m = hs.members(c);
+    ASSERT_EQ(m.size(), 2u);
+    EXPECT_EQ(h.particles().body[m[0]], int(c));
+    EXPECT_NEAR((h.particles().x[m[0]] - h.particles().x[m[1]]).norm(), 1.2e-3, 1e-15);
+    EXPECT_LE(hs.state(c).x.z(), cut + 1e-3);
+  }
+}
+
 TEST(ClumpDynamics, FreeRotationIsExactForASphericalTop) {
   Quat q = Quat::Identity();
   Vec3 pi(0.3, -0.2, 0.5);

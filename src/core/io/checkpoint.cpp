@@ -168,6 +168,7 @@ struct Snapshot {
   std::vector<WallRecord> walls;
   bool has_clumps = false;
   std::vector<ClumpSet::State> clumps;
+  ClumpSet::Composition composition;  // (version 4 and later)
   CheckpointExtras extras;
   std::vector<long> thread_rows;
 };
@@ -340,6 +341,29 @@ Snapshot parse(const std::string& path) {
     c.torque = r.get_vec3("clump torque");
     s.clumps.push_back(c);
   }
+  if (s.has_clumps && s.info.version >= 4) {
+    ClumpSet::Composition& comp = s.composition;
+    const std::uint64_t nt = r.get<std::uint64_t>("clump template count");
+    if (nt > n) r.fail("more clump templates than particles");
+    for (std::uint64_t k = 0; k < nt; ++k) {
+      ClumpTemplate t;
+      t.name = r.get_str("clump template name");
+      t.offsets = r.get_vec<Vec3>("clump template offsets");
+      t.radii = r.get_vec<double>("clump template radii");
+      t.volume = r.get<double>("clump template volume");
+      t.moments = r.get_vec3("clump template moments");
+      t.file_centroid = r.get_vec3("clump template centroid");
+      for (int c = 0; c < 4; ++c) t.file_rotation.coeffs()[c] = r.get<double>("clump template rotation");
+      t.exact = r.get<std::uint8_t>("clump template exactness") != 0;
+      t.error_estimate = r.get<double>("clump template error");
+      t.bounding_radius = r.get<double>("clump template bounding radius");
+      comp.templates.push_back(std::move(t));
+    }
+    for (std::uint64_t b = 0; b < nb; ++b) {
+      comp.body_template.push_back(r.get<std::int32_t>("clump template index"));
+      comp.member_ids.push_back(r.get_vec<std::uint64_t>("clump member ids"));
+    }
+  }
 
   r.section("XTRA");
   const std::uint64_t nx = r.get<std::uint64_t>("extras count");
@@ -500,6 +524,25 @@ void save_checkpoint(const World& w, const std::string& path, const CheckpointEx
       o.put_vec3(c.force);
       o.put_vec3(c.torque);
     }
+    // (version 4) the composition, so that a world without clumps can take them back
+    const ClumpSet::Composition comp = clumps->composition();
+    o.put<std::uint64_t>(comp.templates.size());
+    for (const ClumpTemplate& t : comp.templates) {
+      o.put_str(t.name);
+      o.put_vec(t.offsets);
+      o.put_vec(t.radii);
+      o.put(t.volume);
+      o.put_vec3(t.moments);
+      o.put_vec3(t.file_centroid);
+      for (int k = 0; k < 4; ++k) o.put(t.file_rotation.coeffs()[k]);
+      o.put<std::uint8_t>(t.exact ? 1 : 0);
+      o.put(t.error_estimate);
+      o.put(t.bounding_radius);
+    }
+    for (std::size_t b = 0; b < comp.body_template.size(); ++b) {
+      o.put<std::int32_t>(comp.body_template[b]);
+      o.put_vec(comp.member_ids[b]);
+    }
   }
 
   o.section("XTRA");
@@ -557,8 +600,12 @@ CheckpointInfo restore_checkpoint(World& w, const std::string& path, CheckpointE
   }
   auto* clumps = dynamic_cast<ClumpSet*>(w.body_dynamics());
   if (w.body_dynamics() && !clumps) fail("this world's body dynamics are not clumps");
+  // A world without clumps (or with a set of no bodies) takes the saved ones back from the composition (version 4), once
+  // the particles are in place; one with clumps must hold as many.
+  const bool adopt = (!clumps || clumps->bodies() == 0) && s.has_clumps &&
+                     !s.composition.body_template.empty();
   const std::size_t nb = clumps ? clumps->bodies() : 0;
-  if (s.has_clumps != (clumps != nullptr) || s.clumps.size() != nb)
+  if (!adopt && (s.has_clumps != (clumps != nullptr) || s.clumps.size() != nb))
     fail("saved with " + std::to_string(s.clumps.size()) + " clumps, this world has " + std::to_string(nb));
 
   // ---- walls: pose, then check that the geometry is the saved one
@@ -579,6 +626,13 @@ CheckpointInfo restore_checkpoint(World& w, const std::string& path, CheckpointE
   Particles& p = w.particles();
   p = s.p;
   w.wall_history() = s.wall_hist;
+  if (adopt) {
+    try {
+      clumps = &ClumpSet::adopt(w, s.composition);
+    } catch (const std::invalid_argument& e) {
+      fail(e.what());
+    }
+  }
   // Settings that shape the evolution come from the file; threads stay the caller's choice
   // (bit-identity needs the saved count).
   WorldSettings& st = w.settings();

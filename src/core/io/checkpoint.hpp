@@ -41,14 +41,17 @@ struct CheckpointInfo {
 };
 
 // 2: the threads' row partition (PART) follows the neighbour list; 3: the particles' next id
-// follows their ids (ids stay unique after removals). Versions 1 and 2 still load.
-constexpr std::uint32_t kCheckpointVersion = 3;
+// follows their ids (ids stay unique after removals); 4: clumps carry their composition
+// (templates, each body's template and member ids), so a world configured without them (its
+// materials and walls only) takes them back. Versions 1 to 3 still load.
+constexpr std::uint32_t kCheckpointVersion = 4;
 
 // The world must be initialised. Written to path + ".tmp" and renamed, so a crash mid-write
 // never leaves a broken checkpoint under the final name.
 void save_checkpoint(const World& w, const std::string& path, const CheckpointExtras& extras = {});
 
-// w: configured like the saving world (its particles are replaced). Initialises w. After a
+// w: configured like the saving world (its particles are replaced; its clumps may be left out
+// when the file is of version 4 or later). Initialises w. After a
 // CheckpointError about the file w is untouched; after one about a mismatch it may be half restored.
 CheckpointInfo restore_checkpoint(World& w, const std::string& path, CheckpointExtras* extras = nullptr);
 

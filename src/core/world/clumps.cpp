@@ -12,6 +12,7 @@
 #include <stdexcept>
 #include <limits>
 #include <unordered_map>
+#include <utility>
 
 #include "world/world.hpp"
 
@@ -888,6 +889,122 @@ Mat3 ClumpSet::inertia_space(std::size_t bi) const {
 std::vector<std::size_t> ClumpSet::members(std::size_t bi) const {
   const Body& b = body_[slot(bi)];
   return std::vector<std::size_t>(index_.begin() + long(b.first), index_.begin() + long(b.first + b.count));
+}
+
+std::size_t ClumpSet::remove_if(World& w, const std::function<bool(std::size_t)>& drop) {
+  if (w.body_dynamics() != this) throw std::logic_error("clumps.remove_if: these are not the world's clumps");
+  Particles& p = w.particles();
+  remap(p);
+  const std::size_t nb = body_.size();
+  std::vector<long> renumber(nb, -1);  // body index -> its index after the removal (-1: removed)
+  std::size_t kept = 0;
+  for (std::size_t b = 0; b < nb; ++b)
+    if (!drop(b)) renumber[b] = long(kept++);
+  if (kept == nb) return 0;
+  // The removed bodies' members become free spheres, which World::remove_particles_if_not then
+  // removes; the kept members take their body's new index.
+  std::vector<char> gone(p.size(), 0);
+  std::vector<Body> body;
+  std::vector<State> state;
+  std::vector<char> fresh;
+  std::vector<Travel> travel;
+  std::vector<std::size_t> index;
+  std::vector<std::uint64_t> id;
+  std::vector<std::uint32_t> body_of, slot(kept);
+  for (std::size_t s = 0; s < nb; ++s) {  // in slot order, which the kept bodies keep
+    const long nbi = renumber[body_of_[s]];
+    const Body& b = body_[s];
+    for (std::size_t k = b.first; k < b.first + b.count; ++k) {
+      const std::size_t i = index_[k];
+      if (nbi < 0) gone[i] = 1, p.body[i] = -1;
+      else p.body[i] = int(nbi);
+    }
+    if (nbi < 0) continue;
+    slot[std::size_t(nbi)] = std::uint32_t(body.size());
+    body.push_back(b);
+    body.back().first = index.size();
+    index.insert(index.end(), index_.begin() + long(b.first), index_.begin() + long(b.first + b.count));
+    id.insert(id.end(), id_.begin() + long(b.first), id_.begin() + long(b.first + b.count));
+    state.push_back(state_[s]);
+    fresh.push_back(fresh_[s]);
+    travel.push_back(travel_[s]);
+    body_of.push_back(std::uint32_t(nbi));
+  }
+  body_.swap(body);
+  state_.swap(state);
+  fresh_.swap(fresh);
+  travel_.swap(travel);
+  index_.swap(index);
+  id_.swap(id);
+  body_of_.swap(body_of);
+  slot_.swap(slot);
+  w.remove_particles_if_not([&](std::size_t i) { return !gone[i]; });
+  remap(w.particles());  // the rows moved up
+  return nb - kept;
+}
+
+ClumpSet::Composition ClumpSet::composition() const {
+  Composition c;
+  c.templates = templates_;
+  for (std::size_t b = 0; b < body_.size(); ++b) {
+    const Body& s = body_[slot_[b]];
+    c.body_template.push_back(s.tmpl);
+    c.member_ids.emplace_back(id_.begin() + long(s.first), id_.begin() + long(s.first + s.count));
+  }
+  return c;
+}
+
+ClumpSet& ClumpSet::adopt(World& w, const Composition& c) {
+  const auto* present = dynamic_cast<const ClumpSet*>(std::as_const(w).body_dynamics());
+  if (std::as_const(w).body_dynamics() && !(present && present->bodies() == 0))
+    throw std::logic_error("clumps.adopt: the world already has body dynamics");
+  if (c.body_template.size() != c.member_ids.size())
+    throw std::invalid_argument("clumps.adopt: " + std::to_string(c.body_template.size()) + " body templates for " +
+                                std::to_string(c.member_ids.size()) + " member lists");
+  auto set = std::make_unique<ClumpSet>();
+  for (const ClumpTemplate& t : c.templates) set->add_template(t);
+  const Particles& p = std::as_const(w).particles();
+  std::unordered_map<std::uint64_t, std::size_t> where;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.body[i] >= 0) where[p.id[i]] = i;
+  for (std::size_t b = 0; b < c.body_template.size(); ++b) {
+    const int ti = c.body_template[b];
+    const std::string what = "clumps.adopt: body " + std::to_string(b);
+    if (ti < 0 || ti >= set->templates()) throw std::invalid_argument(what + ": no template " + std::to_string(ti));
+    const ClumpTemplate& T = set->templates_[std::size_t(ti)];
+    if (c.member_ids[b].size() != T.offsets.size())
+      throw std::invalid_argument(what + ": " + std::to_string(c.member_ids[b].size()) + " members, its template has " +
+                                  std::to_string(T.offsets.size()));
+    Body body{ti, 0, Vec3::Zero(), set->index_.size(), T.offsets.size(), RotorCoeffs()};
+    for (std::uint64_t id : c.member_ids[b]) {
+      auto it = where.find(id);
+      if (it == where.end() || p.body[it->second] != int(b))
+        throw std::invalid_argument(what + ": no member sphere with id " + std::to_string(id) + " in the world");
+      set->index_.push_back(it->second);
+      set->id_.push_back(id);
+    }
+    // the mass properties as add() derives them, from the members' material
+    const std::size_t i0 = set->index_[body.first];
+    const double rho = w.materials().material(p.material[i0]).density;
+    body.mass = rho * T.volume;
+    body.I = rho * T.moments;
+    body.rotor = RotorCoeffs(body.I);
+    if (p.mass[i0] != body.mass)
+      throw std::invalid_argument(what + ": its members' mass " + std::to_string(p.mass[i0]) + " kg is not the " +
+                                  std::to_string(body.mass) + " kg of its template and material");
+    set->body_.push_back(body);
+    set->state_.push_back(State{Vec3::Zero(), Vec3::Zero(), Quat::Identity(), Vec3::Zero(), Vec3::Zero(), Vec3::Zero()});
+    set->fresh_.push_back(1);
+    set->travel_.push_back(Travel{});
+    set->slot_.push_back(std::uint32_t(b));
+    set->body_of_.push_back(std::uint32_t(b));
+  }
+  set->gravity_ = w.settings().gravity;
+  set->set_threads(w.settings().threads);
+  set->order_slots_by_row();
+  ClumpSet& ref = *set;
+  w.set_body_dynamics(std::move(set));
+  return ref;
 }
 
 void ClumpSet::place_members(Particles& p) {

@@ -22,6 +22,7 @@
 // Members carry the clump's mass (and the mean principal moment as a representative inertia), so
 // contact damping sees the body's mass. The neighbour list skips pairs of one body.
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <string>
@@ -165,6 +166,24 @@ class ClumpSet : public BodyDynamics {
   Mat3 inertia_space(std::size_t b) const;     // about the centre of mass, space frame
   // Particle indices of a body's members (kept valid when World removes free spheres).
   std::vector<std::size_t> members(std::size_t b) const;
+  // Removes the bodies for which drop(body index) is true, with their member spheres, from this
+  // set and from w (whose ClumpSet this is); the bodies kept are renumbered 0, 1, ... in their
+  // order and keep their state to the bit. Returns the number of bodies removed. Between steps.
+  std::size_t remove_if(World& w, const std::function<bool(std::size_t)>& drop);
+  // What rebuilds the set in another world (a checkpoint restored into a world without clumps):
+  // the templates, and per body (by index) its template and its members' particle ids in member
+  // order.
+  struct Composition {
+    std::vector<ClumpTemplate> templates;
+    std::vector<int> body_template;
+    std::vector<std::vector<std::uint64_t>> member_ids;
+  };
+  Composition composition() const;
+  // Installs a set of that composition in w (which has no body dynamics, or an empty ClumpSet
+  // (no bodies) that this one replaces), whose particles (with these ids, their body index,
+  // material, mass and inertia) are already in place; the states are then restore()'s. Throws
+  // std::invalid_argument when a member id is missing or the composition is inconsistent.
+  static ClumpSet& adopt(World& w, const Composition& c);
   // Sets x, v, w of every member from its body.
   void place_members(Particles& p);
   void set_threads(int t) { threads_ = t < 1 ? 1 : t; }
