@@ -100,10 +100,12 @@ for _ in $(seq 400); do
   if [ -n "$sub" ]; then
     d=$(dirname "$(dirname "$sub")")
     job=$(awk 'NR == 1 {print $1}' "$sub")
-    # a task that has printed progress is running its simulation
+    # a task that has printed progress and written no result yet is running its simulation (one
+    # whose result is written but whose exit status is not, killed then, is rightly adopted)
     for i in $(seq 0 $((NRUNS - 1))); do
       id=$(sed -n "$((i + 1))p" "$d/slurm/ids.txt")
-      if grep -q PROGRESS "$d/logs/$id.$job.out" 2>/dev/null && [ ! -e "$d/attempts/$id.$job.exit" ]; then
+      if grep -q PROGRESS "$d/logs/$id.$job.out" 2>/dev/null && [ ! -e "$d/attempts/$id.$job.exit" ] &&
+        [ ! -e "$d/attempts/$id.$job.yaml" ]; then
         scancel --signal=KILL "${job}_$i" && killed="${job}_$i" && break
       fi
     done
