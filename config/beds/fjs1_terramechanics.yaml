@@ -22,6 +22,7 @@ particles:
     min: 2.5
     max: 3.5
   scale_tolerance: 2.0       # -, largest ratio between this bed's d50 and the calibration's d50 (either way), >= 1; default 2
+  # shape: sphere           # sphere | path of a clump template or shape-class mix (config/clumps/), relative to this file; clumps take one equivalent diameter (a monodisperse distribution, or none: the material's d50); default: the material's particles.shape, which a different shape must match unless force: true
 gravity: earth               # m/s^2: earth (9.81) | moon (1.62) | mars (3.71) along -z, or [gx, gy, gz] with gz < 0; default earth
 seed: 1                      # -, seeds the pluviation (each layer's positions and sizes), >= 0; default 1
 threads: 1                   # -, OpenMP threads, in [1, 256]; the same count gives the same bits; default 2 (1 here: a shared machine)

@@ -23,6 +23,7 @@ particles:
     min: 5.0
     max: 6.0
   scale_tolerance: 2.0       # -, largest ratio between this bed's d50 and the calibration's d50; default 2 (exceeded: see force)
+  # shape: sphere           # sphere | path of a clump template or shape-class mix (config/clumps/), relative to this file; clumps take one equivalent diameter (a monodisperse distribution, or none: the material's d50); default: the material's particles.shape, which a different shape must match unless force: true
 gravity: moon                # m/s^2: earth | moon (1.62) | mars, along -z; default earth
 seed: 1                      # -, seeds the pluviation; default 1
 threads: 2                   # -, OpenMP threads; a saved bed steps with this count (the same count gives the same bits); default 2

@@ -100,6 +100,7 @@ void write_height_map(const HeightMap& m, const std::string& dir) {
 
 void print_stats(const BedStats& s) {
   std::printf("particles %zu (inserted %zu)\n", s.particles, s.inserted);
+  if (s.grains != s.particles) std::printf("grains %zu clumps of %zu spheres\n", s.grains, s.particles);
   std::printf("porosity %.4f  core_porosity %.4f  bulk_density %.1f kg/m^3\n", s.porosity, s.core_porosity, s.bulk_density);
   std::printf("surface mean %.5f m  std %.5f m  min %.5f m  max %.5f m\n", s.surface_mean, s.surface_std, s.surface_min,
               s.surface_max);

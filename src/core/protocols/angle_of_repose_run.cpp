@@ -52,15 +52,6 @@ const char* phase_name(Phase p) {
   return "?";
 }
 
-// Uniformly distributed rotation from three unit numbers (Shoemake).
-Quat random_rotation(std::mt19937_64& rng) {
-  const double u1 = SizeDistribution::unit(rng()), u2 = SizeDistribution::unit(rng()),
-               u3 = SizeDistribution::unit(rng());
-  const double a = std::sqrt(1 - u1), b = std::sqrt(u1);
-  return Quat(b * std::cos(2 * kPi * u3), a * std::sin(2 * kPi * u2), a * std::cos(2 * kPi * u2),
-              b * std::sin(2 * kPi * u3));
-}
-
 class Runner {
  public:
   Runner(const AorConfig& c, const AorProgressFn& fn, AorResult& r) : c_(c), progress_(fn), res_(r) {}

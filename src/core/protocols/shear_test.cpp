@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <utility>
 #include <sstream>
 #include <stdexcept>
 
@@ -200,6 +201,10 @@ ShearTestResult run_shear_test(SoilBin bin, const ShearTestConfig& c, const Shea
     c.validate();
     if (!bin.world || !bin.world->initialised()) throw std::invalid_argument("bin: the world must be prepared and initialised");
     if (!(bin.d50 > 0)) throw std::invalid_argument("bin.d50: must be > 0");
+    if (std::as_const(*bin.world).body_dynamics())
+      throw std::invalid_argument(
+          "bin: the bed's grains are clumps: the shear box is cut out of the bed and weighed sphere by sphere, "
+          "which needs a bed of spheres");
     if (!bin.reset && c.normal_stresses.size() > 1)
       throw std::invalid_argument("normal.stresses: more than one test needs a soil bin that can be reset");
     World& w = *bin.world;

@@ -5,7 +5,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <limits>
+#include <random>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
@@ -17,6 +19,8 @@
 #include "world/size_distribution.hpp"
 
 namespace regolith {
+
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -88,6 +92,7 @@ void build_world(Bed::Impl& b) {
     plate.enabled = false;
   }
   b.bed_walls = w.walls().size();
+  if (b.clumps()) ClumpSet::of(w).set_threads(d.threads);  // (a loaded bed's checkpoint brings the bodies)
 }
 
 HeightMap bin_height_map(const Bed::Impl& b, double resolution) {
@@ -120,15 +125,30 @@ BedStats measure(const Bed::Impl& b) {
   const double h = s.surface_mean, A = b.desc.length * b.desc.width;
   const double rho = b.material.material.density;
   double v = 0, vcore = 0;
+  // A clump member's share of its grain's volume: the union's volume over its spheres' (they
+  // overlap), exact for grains wholly below a cut, a close estimate for those it cuts.
+  std::vector<double> share;
+  const auto* clumps = dynamic_cast<const ClumpSet*>(b.world->body_dynamics());
+  if (clumps)
+    for (int t = 0; t < clumps->templates(); ++t) {
+      const ClumpTemplate& T = clumps->clump_template(t);
+      double sum = 0;
+      for (double r : T.radii) sum += 4.0 / 3.0 * kPi * r * r * r;
+      share.push_back(T.volume / sum);
+    }
+  auto share_of = [&](std::size_t k) {
+    return clumps && p.body[k] >= 0 ? share[std::size_t(clumps->template_of(std::size_t(p.body[k])))] : 1.0;
+  };
+  s.grains = clumps ? clumps->bodies() + std::size_t(std::count(p.body.begin(), p.body.end(), -1)) : p.size();
   const double margin = 2 * b.d50;
   const double zlo = margin, zhi = h - margin;
   const double xlo = margin, xhi = b.desc.length - margin, ylo = -0.5 * b.desc.width + margin, yhi = -ylo;
   for (std::size_t k = 0; k < p.size(); ++k) {
-    const double zc = p.x[k].z(), r = p.radius[k];
-    v += sphere_volume_below(zc, r, h);
+    const double zc = p.x[k].z(), r = p.radius[k], f = share_of(k);
+    v += f * sphere_volume_below(zc, r, h);
     const double x = p.x[k].x(), y = p.x[k].y();
     if (zhi > zlo && x >= xlo && x <= xhi && y >= ylo && y <= yhi)
-      vcore += sphere_volume_below(zc, r, zhi) - sphere_volume_below(zc, r, zlo);
+      vcore += f * (sphere_volume_below(zc, r, zhi) - sphere_volume_below(zc, r, zlo));
   }
   s.grain_volume = v;
   s.porosity = h > 0 ? 1 - v / (A * h) : 1;
@@ -181,7 +201,8 @@ class Preparation {
       b_.prepared.warnings.push_back("the levelled surface lies at " + number_text(s.surface_mean, 4) +
                                      " m, below bin.depth " + number_text(d.depth, 4) +
                                      " m: raise pluviation.overfill (compaction sank the deposit)");
-    emit("done", 1, "prepared: " + std::to_string(w_.particles().size()) + " grains");
+    emit("done", 1, "prepared: " + std::to_string(s.grains) + " grains" +
+                        (b_.clumps() ? " (" + std::to_string(s.particles) + " spheres)" : std::string()));
   }
 
  private:
@@ -208,6 +229,9 @@ class Preparation {
   // Kinetic energy per grain of the settling criterion; spin about the vertical is left out: no
   // contact law here resists twisting, so a grain can spin in place on the surface forever.
   double ke_per_grain() const {
+    // Clumps: their whole kinetic energy, per clump (a clump resting on several contacts does
+    // resist twisting)
+    if (b_.clumps()) return w_.kinetic_energy() / double(std::max<std::size_t>(1, clumps().bodies()));
     const Particles& p = std::as_const(w_).particles();
     double e = 0;
     for (std::size_t k = 0; k < p.size(); ++k) {
@@ -224,7 +248,9 @@ class Preparation {
     const double A = d.length * d.width, rho = b_.material.material.density;
     const double g = -d.gravity.z();
     const double t = d.pluviation.layer_thickness > 0 ? d.pluviation.layer_thickness : 2 * b_.dmax;
-    const SizeDistribution psd = d.size_distribution(b_.material.size_distribution_yaml, b_.material.d50);
+    // clumps: each in the slot of the sphere that holds the widest class
+    const SizeDistribution psd = b_.clumps() ? SizeDistribution::monodisperse(b_.dmax)
+                                             : d.size_distribution(b_.material.size_distribution_yaml, b_.material.d50);
     const double v_impact2 = 2 * g * d.pluviation.drop_height;
     const double start_volume = inserted_volume_;
     double next = w_.time();
@@ -244,9 +270,13 @@ class Preparation {
       const double surface = inserted_volume_ / (A * kPackingGuess);
       const double fall = std::max(0.0, z0 + 0.5 * t - surface);
       const double v0 = std::sqrt(std::max(0.0, v_impact2 - 2 * g * fall));
-      add_to_world(w_, ins, b_.grain_mat, Vec3(0, 0, -v0));
       double vol = 0;
-      for (double r : ins.radius) vol += 4.0 / 3.0 * kPi * r * r * r;
+      if (b_.clumps()) {
+        vol = add_clumps(ins, Vec3(0, 0, -v0));
+      } else {
+        add_to_world(w_, ins, b_.grain_mat, Vec3(0, 0, -v0));
+        for (double r : ins.radius) vol += 4.0 / 3.0 * kPi * r * r * r;
+      }
       inserted_volume_ += vol;
       inserted_ += ins.placed();
       ++layers_;
@@ -256,6 +286,26 @@ class Preparation {
            "layer " + std::to_string(layers_) + ": " + std::to_string(w_.particles().size()) + " grains");
     }
     if (w_.time() < next) w_.run(steps_for(next - w_.time()));
+  }
+
+  ClumpSet& clumps() const { return ClumpSet::of(w_); }
+
+  // A layer's slots filled with clumps, each of a class drawn by number and in a uniformly
+  // random orientation, from streams of the layer's own; returns their solid volume.
+  double add_clumps(const InsertionResult& ins, const Vec3& v) {
+    ClumpSet& cs = clumps();
+    const ClumpMix& mix = b_.clump_mix;
+    if (clump_template_.empty())
+      for (const ClumpTemplate& t : mix.templates) clump_template_.push_back(cs.add_template(t));
+    const std::uint64_t seed = mix_seed(b_.desc.seed, layers_);
+    std::mt19937_64 turn(seed ^ 0x9e3779b97f4a7c15ull), classes(seed ^ 0x6a09e667f3bcc909ull);
+    double vol = 0;
+    for (std::size_t k = 0; k < ins.placed(); ++k) {
+      const std::size_t c = mix.templates.size() > 1 ? mix.pick(SizeDistribution::unit(classes())) : 0;
+      cs.add(w_, clump_template_[c], b_.grain_mat, ins.x[k], random_rotation(turn), v);
+      vol += mix.templates[c].volume;
+    }
+    return vol;
   }
 
   void settle(const std::string& phase) {
@@ -300,9 +350,14 @@ class Preparation {
       }
       const double pressure = std::max(0.0, fz / double(chunk) / A);  // the grains push the plate up
       const double zp = plate->point().z();
-      double mass = 0;
-      for (std::size_t k = 0; k < p.size(); ++k)
-        if (p.x[k].z() < zp) mass += p.mass[k];
+      double mass = 0;  // (a clump's members each carry its mass: counted once, at its centre)
+      if (b_.clumps()) {
+        for (std::size_t c = 0; c < clumps().bodies(); ++c)
+          if (clumps().state(c).x.z() < zp) mass += clumps().mass(c);
+      } else {
+        for (std::size_t k = 0; k < p.size(); ++k)
+          if (p.x[k].z() < zp) mass += p.mass[k];
+      }
       const double density = mass / (A * zp);
       const double pr = pressure;
       emit("compaction", c.target_bulk_density > 0 ? density / c.target_bulk_density : pr / c.target_pressure,
@@ -330,7 +385,10 @@ class Preparation {
   void level() {
     const double h = b_.desc.depth;
     const Particles& p = std::as_const(w_).particles();
-    const std::size_t removed = w_.remove_particles_if_not([&](std::size_t k) { return p.x[k].z() <= h; });
+    // (clumps by their centre of mass, whole)
+    const std::size_t removed =
+        b_.clumps() ? clumps().remove_if(w_, [&](std::size_t c) { return clumps().state(c).x.z() > h; })
+                    : w_.remove_particles_if_not([&](std::size_t k) { return p.x[k].z() <= h; });
     emit("levelling", 1, std::to_string(removed) + " grains above " + number_text(h, 4) + " m removed");
     if (w_.particles().size() == 0) throw std::runtime_error("levelling: no grain lies below bin.depth");
   }
@@ -341,6 +399,7 @@ class Preparation {
   double inserted_volume_ = 0;
   std::size_t inserted_ = 0;
   std::uint64_t layers_ = 0;
+  std::vector<int> clump_template_;  // the ClumpSet's template index of each class
 };
 
 }  // namespace
@@ -381,6 +440,53 @@ void check_against_material(Bed::Impl& b) {
   b.d50 = psd.d50();
   b.dmin = psd.min();
   b.dmax = psd.max();
+  // The grains' shape, and the material's: a material is calibrated for one shape of grain.
+  auto resolve_shape = [](const std::string& shape, const std::string& relative_to) -> std::string {
+    if (shape.empty() || shape == "sphere") return "sphere";
+    if (fs::path(shape).is_absolute()) return shape;
+    return (fs::path(relative_to).parent_path() / shape).lexically_normal().string();
+  };
+  const std::string calibrated = resolve_shape(b.material.shape, b.material.path);
+  b.shape = d.shape.empty() ? calibrated : d.shape;
+  const std::string shape_key = d.shape.empty() ? "material particles.shape" : "particles.shape";
+  auto same_shape = [](const std::string& x, const std::string& y) {
+    std::error_code ec;
+    return x == y || (x != "sphere" && y != "sphere" && fs::equivalent(x, y, ec));
+  };
+  if (!same_shape(b.shape, calibrated) && !d.force)
+    fail("particles.shape", "the bed's grains are '" + b.shape + "', the material " + d.material_file +
+                                " was calibrated with '" + calibrated +
+                                "' grains: calibrate the material with this shape, or set force: true");
+  b.clump_mix = ClumpMix();
+  if (b.shape != "sphere") {
+    std::error_code ec;
+    if (!fs::is_regular_file(b.shape, ec))
+      fail(shape_key, "'" + b.shape + "' is neither 'sphere' nor a clump template or shape-class mix file");
+    ClumpMix mix;
+    try {
+      mix = ClumpMix::load(b.shape);
+    } catch (const std::exception& e) {
+      fail(shape_key, e.what());
+    }
+    if (psd.min() != psd.max())
+      fail("particles.size_distribution",
+           "clump grains take one equivalent diameter (its d50): give a monodisperse distribution, or none for the "
+           "material's d50");
+    // each class at the equivalent diameter d50 (as the angle-of-repose protocol scales them); a
+    // grain's slot in the rain is the sphere that holds the widest class
+    double bound = 0, smallest = std::numeric_limits<double>::infinity();
+    for (ClumpTemplate& t : mix.templates) {
+      t = t.scaled(b.d50 / t.equivalent_diameter());
+      for (std::size_t k = 0; k < t.offsets.size(); ++k) {
+        bound = std::max(bound, t.offsets[k].norm() + t.radii[k]);
+        smallest = std::min(smallest, t.radii[k]);
+      }
+      bound = std::max(bound, t.bounding_radius);
+    }
+    b.clump_mix = std::move(mix);
+    b.dmin = 2 * smallest;
+    b.dmax = 2 * bound * 1.0001;
+  }
   if (b.material.d50 > 0) {
     const double ratio = std::max(b.d50 / b.material.d50, b.material.d50 / b.d50);
     if (ratio > d.scale_tolerance * (1 + 1e-12) && !d.force)

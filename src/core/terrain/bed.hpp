@@ -39,7 +39,7 @@ struct HeightMap {
 HeightMap surface_height_map(const Particles& p, double x0, double y0, int nx, int ny, double resolution);
 
 struct BedStats {
-  std::size_t particles = 0;
+  std::size_t particles = 0;      // spheres (a clump's members each count)
   double porosity = 0;            // 1 - grain volume / bin volume below the mean surface
   double bulk_density = 0;        // kg/m^3, same volume
   double surface_mean = 0;        // m, mean of the height map
@@ -52,7 +52,8 @@ struct BedStats {
                                   // (cut exactly in z; grains counted in x, y by their centre)
   double surface_min = 0, surface_max = 0;  // m, extremes of the height map
   double time_step = 0;           // s
-  std::size_t inserted = 0;       // grains rained in; inserted - particles were levelled off
+  std::size_t inserted = 0;       // grains rained in; inserted - grains were levelled off
+  std::size_t grains = 0;         // grains: clumps (each of several spheres) and free spheres
   std::vector<std::string> warnings;  // e.g. settling or compaction stopped at its max_time
 };
 

@@ -105,6 +105,7 @@ std::string BedDescription::to_yaml() const {
   if (!size_distribution_yaml.empty())
     e << YAML::Key << "size_distribution" << YAML::Value << YAML::Load(size_distribution_yaml);
   e << YAML::Key << "scale_tolerance" << YAML::Value << number_text(scale_tolerance);
+  if (!shape.empty()) e << YAML::Key << "shape" << YAML::Value << shape;
   e << YAML::EndMap;
   if (gravity_text == "earth" || gravity_text == "moon" || gravity_text == "mars")
     e << YAML::Key << "gravity" << YAML::Value << gravity_text;
@@ -182,6 +183,9 @@ BedDescription parse_root(const YAML::Node& root, const std::string& name, const
       }
     }
     p.num("scale_tolerance", d.scale_tolerance);
+    p.str("shape", d.shape);
+    if (!d.shape.empty() && d.shape != "sphere" && !fs::path(d.shape).is_absolute())
+      d.shape = (fs::path(base_dir) / d.shape).lexically_normal().string();
     p.finish();
   }
   if (const YAML::Node g = top.raw("gravity"); g && !g.IsNull()) {

@@ -60,6 +60,11 @@ struct BedDescription {
   // file's, else monodisperse of its d50.
   std::string size_distribution_yaml;
   double scale_tolerance = 2.0;  // largest ratio d50(bed) / d50(calibration), either way
+  // The grains' shape: "" = the material file's particles.shape (spheres when it gives none),
+  // "sphere", or the path of a clump template or shape-class mix (world/clumps.hpp; resolved
+  // against the description's folder). Clumps take one equivalent diameter, the distribution's
+  // d50, as the angle-of-repose protocol scales them.
+  std::string shape;
 
   std::string gravity_text = "earth";  // as written: earth | moon | mars | [gx, gy, gz]
   Vec3 gravity{0, 0, -9.81};           // m/s^2, must point down (gz < 0)

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "terrain/bed.hpp"
+#include "world/clumps.hpp"
 #include "world/world.hpp"
 
 namespace regolith {
@@ -16,7 +17,14 @@ struct Bed::Impl {
   std::unique_ptr<World> world;
   int grain_mat = 0, wall_mat = 1;
   std::size_t bed_walls = 0;
+  // d50: the grains' (equivalent) diameter; dmin: of the smallest sphere (the time step's);
+  // dmax: of the largest grain, for clumps the diameter of the sphere that holds any of them
   double d50 = 0, dmin = 0, dmax = 0;
+  // Clump grains (BedDescription::shape): the shape classes scaled to the equivalent diameter
+  // d50, with their fractions by number; empty for spheres.
+  std::string shape = "sphere";     // the shape file (resolved), or "sphere"
+  ClumpMix clump_mix;
+  bool clumps() const { return !clump_mix.templates.empty(); }
   BedStats prepared;            // the preparation's stats (times, inserted, warnings)
   HeightMap initial_map;
   std::string reset_checkpoint;  // bytes of the checkpoint reset() returns to

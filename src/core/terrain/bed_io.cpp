@@ -193,6 +193,7 @@ void Bed::save(const std::string& path) const {
   e << YAML::Key << "description" << YAML::Value << YAML::Load(description_yaml(b));
   e << YAML::Key << "stats" << YAML::Value << YAML::BeginMap;
   e << YAML::Key << "particles" << YAML::Value << s.particles;
+  e << YAML::Key << "grains" << YAML::Value << s.grains;
   e << YAML::Key << "inserted" << YAML::Value << s.inserted;
   e << YAML::Key << "porosity" << YAML::Value << number_text(s.porosity);
   e << YAML::Key << "core_porosity" << YAML::Value << number_text(s.core_porosity);

@@ -165,6 +165,9 @@ BedWindow::BedWindow(Bed& bed, double slab, double behind) : bed_(bed) {
     throw std::invalid_argument("bed window: behind + slab (" + number_text(behind_ + slab_, 4) +
                                 " m) must be below the bin length " + number_text(L, 4) + " m");
   World& w = bed.world();
+  if (std::as_const(w).body_dynamics())
+    throw std::invalid_argument("bed window: the bed's grains are clumps: the window copies a slab of the bed "
+                                "sphere by sphere, which needs a bed of spheres (recycling.enabled: false)");
   const Particles& p = std::as_const(w).particles();
   const auto* rear = dynamic_cast<const PlaneWall*>(&bed_wall(w, bed.bed_walls(), "wall_x_min"));
   if (!rear) throw std::logic_error("bed window: wall_x_min is not a plane");

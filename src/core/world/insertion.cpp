@@ -512,6 +512,12 @@ std::size_t add_to_world(World& w, const InsertionResult& s, int material, const
   return first;
 }
 
+Quat random_rotation(std::mt19937_64& rng) {
+  const double u1 = u01(rng), u2 = 2 * kPi * u01(rng), u3 = 2 * kPi * u01(rng);
+  const double a = std::sqrt(1 - u1), b = std::sqrt(u1);
+  return Quat(b * std::cos(u3), a * std::sin(u2), a * std::cos(u2), b * std::sin(u3));
+}
+
 std::size_t add_clumps_to_world(World& w, const ClumpTemplate& shape, const InsertionResult& s, int material,
                                 std::uint64_t seed, const Vec3& v) {
   if (!(shape.bounding_radius > 0)) throw std::invalid_argument("clump." + shape.name + ": template has no spheres");
@@ -524,11 +530,7 @@ std::size_t add_clumps_to_world(World& w, const ClumpTemplate& shape, const Inse
     auto it = made.find(r);
     if (it == made.end()) it = made.emplace(r, cs.add_template(shape.scaled(r / shape.bounding_radius))).first;
     const int t = it->second;
-    // Uniform random rotation (Shoemake): three uniforms to a unit quaternion.
-    const double u1 = u01(rng), u2 = 2 * kPi * u01(rng), u3 = 2 * kPi * u01(rng);
-    const double a = std::sqrt(1 - u1), b = std::sqrt(u1);
-    const Quat q(b * std::cos(u3), a * std::sin(u2), a * std::cos(u2), b * std::sin(u3));
-    cs.add(w, t, material, s.x[i], q, v);
+    cs.add(w, t, material, s.x[i], random_rotation(rng), v);
   }
   return first;
 }

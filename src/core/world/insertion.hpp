@@ -18,6 +18,7 @@
 //   seed: 1, method: auto | random | lattice, gap: 0 (m), attempts: 1000,
 //   lattice_spacing: 1.05 (x the largest diameter), bottom_up: false
 #include <cstdint>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -95,6 +96,9 @@ void sort_spatially(std::vector<Vec3>& x, std::vector<double>& radius, double ce
 // first, the others follow in order.
 std::size_t add_to_world(World& world, const InsertionResult& spheres, int material,
                          const Vec3& velocity = Vec3::Zero());
+
+// A rotation drawn uniformly (Shoemake: three uniform numbers from rng to a unit quaternion).
+Quat random_rotation(std::mt19937_64& rng);
 
 // Clumps instead of spheres: the inserted spheres are taken as bounding spheres, and each gets
 // the template scaled to that bounding radius (one ClumpSet template per distinct radius), in a
