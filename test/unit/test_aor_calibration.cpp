@@ -476,3 +476,26 @@ TEST(AorCalibration, MaterialYamlErrorsNameFileAndKey) {
     EXPECT_NE(std::string(e.what()).find("particle_particle.friction"), std::string::npos) << e.what();
   }
 }
+
+// A clump calibration's material file names its shape file relative to itself, so that the file
+// can move with its folder and a bed (terrain/calibrated_material) and a calibration read the same
+// shape from it.
+TEST(AorCalibration, MaterialFileNamesItsClumpShapeRelativeToItself) {
+  const fs::path dir = fs::temp_directory_path() / ("regolith_test_aor_shape_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir / "materials");
+  AorCalibrationResult r;
+  r.calibrated = AorConfig::load("config/protocols/aor_seed000.yaml");
+  ASSERT_NE(r.calibrated.shape, "sphere");
+  const std::string file = (dir / "materials" / "m.yaml").string();
+  write_material_yaml(file, r, "fjs1_clumps");
+  const std::string written = YAML::LoadFile(file)["particles"]["shape"].as<std::string>();
+  EXPECT_FALSE(fs::path(written).is_absolute()) << written;
+  EXPECT_TRUE(fs::equivalent(dir / "materials" / written, "config/clumps/fjs1_mix.yaml")) << written;
+  const MaterialFile m = read_material_yaml(file);
+  EXPECT_TRUE(fs::equivalent(m.shape, "config/clumps/fjs1_mix.yaml")) << m.shape;
+  AorConfig again;
+  m.apply_to(again);
+  EXPECT_TRUE(fs::equivalent(again.shape_path(), "config/clumps/fjs1_mix.yaml")) << again.shape;
+  fs::remove_all(dir);
+}
