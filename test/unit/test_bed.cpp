@@ -20,6 +20,8 @@
 using namespace regolith;
 using regolith::bed_test::micro_description;
 using regolith::bed_test::temp_dir;
+using regolith::bed_test::file_text;
+using regolith::bed_test::refusal;
 namespace fs = std::filesystem;
 
 namespace {
@@ -28,22 +30,6 @@ std::string write(const std::string& dir, const std::string& name, const std::st
   const std::string p = dir + "/" + name;
   std::ofstream(p) << text;
   return p;
-}
-
-std::string file_text(const std::string& path) {
-  std::ifstream f(path);
-  return std::string(std::istreambuf_iterator<char>(f), {});
-}
-
-// The message of the std::invalid_argument that f throws ("" when it throws none).
-template <class F>
-std::string refusal(F f) {
-  try {
-    f();
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "";
 }
 
 // A bed description file in dir whose material is the shipped one, with `extra` appended.

@@ -24,24 +24,11 @@
 
 using namespace regolith;
 using regolith::bed_test::temp_dir;
+using regolith::bed_test::file_text;
+using regolith::bed_test::refusal;
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string file_text(const std::string& path) {
-  std::ifstream f(path);
-  return std::string(std::istreambuf_iterator<char>(f), {});
-}
-
-template <class F>
-std::string refusal(F f) {
-  try {
-    f();
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "";
-}
 
 // The shipped clump material at a 3 mm equivalent diameter (few grains: a quick bed), its shape
 // file named absolutely since the copy lives in a temporary folder.

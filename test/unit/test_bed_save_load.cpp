@@ -17,25 +17,13 @@
 using namespace regolith;
 using regolith::bed_test::micro_description;
 using regolith::bed_test::temp_dir;
+using regolith::bed_test::file_text;
+using regolith::bed_test::refusal;
 namespace fs = std::filesystem;
 
 namespace {
 
-std::string file_text(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(f), {});
-}
 void put_text(const std::string& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
-
-template <class F>
-std::string refusal(F f) {
-  try {
-    f();
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "";
-}
 
 void expect_same_state(const World& a, const World& b) {
   const Particles& pa = a.particles();

@@ -5,6 +5,9 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <stdexcept>
 #include <string>
 
 #include "terrain/bed.hpp"
@@ -22,6 +25,23 @@ inline BedDescription micro_description() {
   d.settling.max_time = 0.15;
   d.threads = 2;
   return d;
+}
+
+// The whole text of a file ("" when it cannot be read).
+inline std::string file_text(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(f), {});
+}
+
+// The message of the std::invalid_argument that f throws ("" when it throws none).
+template <class F>
+std::string refusal(F f) {
+  try {
+    f();
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
 }
 
 // A fresh folder under the system's temporary folder (per process: suites may run side by side).

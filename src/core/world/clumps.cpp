@@ -820,17 +820,22 @@ void ClumpSet::order_slots_by_row() {
   bool identity = true;
   for (std::size_t k = 0; k < n && identity; ++k) identity = by[k] == k;
   if (identity) return;
+  std::vector<long> same(n);
+  for (std::size_t b = 0; b < n; ++b) same[b] = long(b);
+  take_slots(by, same);
+}
+
+void ClumpSet::take_slots(const std::vector<std::uint32_t>& from, const std::vector<long>& renumber) {
+  const std::size_t n = from.size();
   std::vector<Body> body(n);
   std::vector<State> state(n);
   std::vector<char> fresh(n);
   std::vector<Travel> travel(n);
   std::vector<std::size_t> index;
   std::vector<std::uint64_t> id;
-  std::vector<std::uint32_t> body_of(n);
-  index.reserve(index_.size());
-  id.reserve(id_.size());
+  std::vector<std::uint32_t> body_of(n), slot(n);
   for (std::size_t t = 0; t < n; ++t) {
-    const std::size_t o = by[t];
+    const std::size_t o = from[t];
     body[t] = body_[o];
     body[t].first = index.size();
     index.insert(index.end(), index_.begin() + long(body_[o].first), index_.begin() + long(body_[o].first + body_[o].count));
@@ -838,8 +843,8 @@ void ClumpSet::order_slots_by_row() {
     state[t] = state_[o];
     fresh[t] = fresh_[o];
     travel[t] = travel_[o];
-    body_of[t] = body_of_[o];
-    slot_[body_of[t]] = std::uint32_t(t);
+    body_of[t] = std::uint32_t(renumber[body_of_[o]]);
+    slot[body_of[t]] = std::uint32_t(t);
   }
   body_.swap(body);
   state_.swap(state);
@@ -848,6 +853,7 @@ void ClumpSet::order_slots_by_row() {
   index_.swap(index);
   id_.swap(id);
   body_of_.swap(body_of);
+  slot_.swap(slot);
 }
 
 bool ClumpSet::members_contiguous(const Particles& p) {
@@ -904,14 +910,8 @@ std::size_t ClumpSet::remove_if(World& w, const std::function<bool(std::size_t)>
   // The removed bodies' members become free spheres, which World::remove_particles_if_not then
   // removes; the kept members take their body's new index.
   std::vector<char> gone(p.size(), 0);
-  std::vector<Body> body;
-  std::vector<State> state;
-  std::vector<char> fresh;
-  std::vector<Travel> travel;
-  std::vector<std::size_t> index;
-  std::vector<std::uint64_t> id;
-  std::vector<std::uint32_t> body_of, slot(kept);
-  for (std::size_t s = 0; s < nb; ++s) {  // in slot order, which the kept bodies keep
+  std::vector<std::uint32_t> kept_slots;  // in slot order, which the kept bodies keep
+  for (std::size_t s = 0; s < nb; ++s) {
     const long nbi = renumber[body_of_[s]];
     const Body& b = body_[s];
     for (std::size_t k = b.first; k < b.first + b.count; ++k) {
@@ -919,25 +919,9 @@ std::size_t ClumpSet::remove_if(World& w, const std::function<bool(std::size_t)>
       if (nbi < 0) gone[i] = 1, p.body[i] = -1;
       else p.body[i] = int(nbi);
     }
-    if (nbi < 0) continue;
-    slot[std::size_t(nbi)] = std::uint32_t(body.size());
-    body.push_back(b);
-    body.back().first = index.size();
-    index.insert(index.end(), index_.begin() + long(b.first), index_.begin() + long(b.first + b.count));
-    id.insert(id.end(), id_.begin() + long(b.first), id_.begin() + long(b.first + b.count));
-    state.push_back(state_[s]);
-    fresh.push_back(fresh_[s]);
-    travel.push_back(travel_[s]);
-    body_of.push_back(std::uint32_t(nbi));
+    if (nbi >= 0) kept_slots.push_back(std::uint32_t(s));
   }
-  body_.swap(body);
-  state_.swap(state);
-  fresh_.swap(fresh);
-  travel_.swap(travel);
-  index_.swap(index);
-  id_.swap(id);
-  body_of_.swap(body_of);
-  slot_.swap(slot);
+  take_slots(kept_slots, renumber);
   w.remove_particles_if_not([&](std::size_t i) { return !gone[i]; });
   remap(w.particles());  // the rows moved up
   return nb - kept;

@@ -218,6 +218,9 @@ class ClumpSet : public BodyDynamics {
   void remap(const Particles& p);
   void place(Particles& p, std::size_t s, bool positions, std::size_t row = kIndexed) const;
   void order_slots_by_row();
+  // The per-slot arrays remade from the old slots `from` (new slot t is old slot from[t]), each
+  // body taking the index renumber[old index]; bodies not in `from` are dropped.
+  void take_slots(const std::vector<std::uint32_t>& from, const std::vector<long>& renumber);
 
   std::vector<ClumpTemplate> templates_;
   std::vector<double> reach_;            // per template: largest member offset from the centre of mass
