@@ -7,7 +7,8 @@ string material_hash              # hash of that file's contents, as stored in a
 float64 length_m
 float64 width_m
 float64 depth_m                   # of the bin (the grains fill it up to about surface_mean_m)
-uint32 particles
+uint32 particles                  # spheres (each member of a clump counts)
+uint32 grains                     # grains: clumps, or spheres in a bed of spheres
 float64 porosity                  # 1 - grain volume / bin volume below the mean surface
 float64 bulk_density_kg_m3        # grain mass / the same volume
 float64 surface_mean_m            # mean of the height map
@@ -17,7 +18,7 @@ float64 surface_max_m
 float64 core_porosity             # of the core 2 d50 clear of walls, floor and mean surface
 float64 grain_volume_m3           # solid below the mean surface
 float64 time_step_s               # the bed's DEM step
-uint32 inserted                   # grains rained in (inserted - particles were levelled off)
+uint32 inserted                   # grains rained in (inserted - grains were levelled off)
 float64 preparation_wall_s        # wall-clock time of the preparation
 float64 preparation_simulated_s   # simulated time the preparation took
 float64 simulated_time_s          # the bed world's clock now

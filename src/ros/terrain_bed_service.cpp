@@ -127,7 +127,7 @@ bool TerrainBedService::on_create(regolith::CreateBed::Request& req, regolith::C
   ctx_.replace_bed(std::move(bed), stem_of(file));
   res.stats = stats_msg();
   res.success = true;
-  res.message = "prepared " + std::to_string(res.stats.particles) + " grains, porosity " +
+  res.message = "prepared " + std::to_string(res.stats.grains) + " grains, porosity " +
                 std::to_string(res.stats.porosity) + ", in " + std::to_string(res.stats.preparation_wall_s) + " s";
   ROS_INFO_STREAM("create_bed: " << res.message);
   return true;
@@ -161,7 +161,7 @@ bool TerrainBedService::on_load(regolith::LoadBed::Request& req, regolith::LoadB
   ctx_.replace_bed(std::move(bed), stem_of(req.path));
   res.stats = stats_msg();
   res.success = true;
-  res.message = "loaded " + std::to_string(res.stats.particles) + " grains from " + req.path;
+  res.message = "loaded " + std::to_string(res.stats.grains) + " grains from " + req.path;
   ROS_INFO_STREAM("load_bed: " << res.message);
   return true;
 }

@@ -86,6 +86,7 @@ regolith::BedStatistics to_msg(const BedStats& s, const BedIdentity& id, const s
   m.width_m = id.width;
   m.depth_m = id.depth;
   m.particles = uint32_t(s.particles);
+  m.grains = uint32_t(s.grains);
   m.porosity = s.porosity;
   m.bulk_density_kg_m3 = s.bulk_density;
   m.surface_mean_m = s.surface_mean;

@@ -130,6 +130,7 @@ class TestTerrainServices(unittest.TestCase):
         s = self.wait_stats()
         self.assertEqual(s.header.frame_id, "bed")
         self.assertGreater(s.particles, 200)
+        self.assertEqual(s.grains, s.particles)  # a bed of spheres
         self.assertTrue(0.3 < s.porosity < 0.6, s.porosity)
         # bulk density = (1 - porosity) x grain density: the material's own density, read here
         with open(MATERIAL) as f:
