@@ -113,12 +113,7 @@ class Runner {
       // one template, or a mix of shape classes by number; each class at the equivalent
       // diameter d50, the fill's slots sized for the widest
       mix_ = ClumpMix::load(c_.shape_path());
-      double br = 0;
-      for (ClumpTemplate& t : mix_.templates) {
-        t = t.scaled(c_.d50 / t.equivalent_diameter());
-        for (std::size_t k = 0; k < t.offsets.size(); ++k) br = std::max(br, t.offsets[k].norm() + t.radii[k]);
-        br = std::max(br, t.bounding_radius);
-      }
+      const double br = mix_.scale_to_equivalent_diameter(c_.d50);
       psd = SizeDistribution::monodisperse(2 * br * 1.0001);
       unit_volume = kPi / 6 * std::pow(2 * br, 3);
       clumps_ = true;

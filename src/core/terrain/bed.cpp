@@ -128,7 +128,7 @@ BedStats measure(const Bed::Impl& b) {
   // A clump member's share of its grain's volume: the union's volume over its spheres' (they
   // overlap), exact for grains wholly below a cut, a close estimate for those it cuts.
   std::vector<double> share;
-  const auto* clumps = dynamic_cast<const ClumpSet*>(b.world->body_dynamics());
+  const auto* clumps = dynamic_cast<const ClumpSet*>(std::as_const(*b.world).body_dynamics());
   if (clumps)
     for (int t = 0; t < clumps->templates(); ++t) {
       const ClumpTemplate& T = clumps->clump_template(t);
@@ -474,15 +474,10 @@ void check_against_material(Bed::Impl& b) {
            "material's d50");
     // each class at the equivalent diameter d50 (as the angle-of-repose protocol scales them); a
     // grain's slot in the rain is the sphere that holds the widest class
-    double bound = 0, smallest = std::numeric_limits<double>::infinity();
-    for (ClumpTemplate& t : mix.templates) {
-      t = t.scaled(b.d50 / t.equivalent_diameter());
-      for (std::size_t k = 0; k < t.offsets.size(); ++k) {
-        bound = std::max(bound, t.offsets[k].norm() + t.radii[k]);
-        smallest = std::min(smallest, t.radii[k]);
-      }
-      bound = std::max(bound, t.bounding_radius);
-    }
+    const double bound = mix.scale_to_equivalent_diameter(b.d50);
+    double smallest = std::numeric_limits<double>::infinity();
+    for (const ClumpTemplate& t : mix.templates)
+      for (double r : t.radii) smallest = std::min(smallest, r);
     b.clump_mix = std::move(mix);
     b.dmin = 2 * smallest;
     b.dmax = 2 * bound * 1.0001;

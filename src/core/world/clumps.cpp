@@ -361,6 +361,16 @@ std::size_t ClumpMix::pick(double u) const {
   return fractions.size() - 1;
 }
 
+double ClumpMix::scale_to_equivalent_diameter(double d) {
+  double bound = 0;
+  for (ClumpTemplate& t : templates) {
+    t = t.scaled(d / t.equivalent_diameter());
+    for (std::size_t k = 0; k < t.offsets.size(); ++k) bound = std::max(bound, t.offsets[k].norm() + t.radii[k]);
+    bound = std::max(bound, t.bounding_radius);
+  }
+  return bound;
+}
+
 std::string ClumpTemplate::to_yaml() const {
   std::ostringstream o;
   char buf[256];

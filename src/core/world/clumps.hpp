@@ -98,6 +98,9 @@ struct ClumpMix {
   static ClumpMix load(const std::string& path);
   // The class a uniform number u in [0, 1) falls into (fractions taken in order).
   std::size_t pick(double u) const;
+  // Every class scaled to the equivalent diameter d (of the sphere of equal volume); returns the
+  // radius, about a clump's centre of mass, of the sphere that holds the widest class.
+  double scale_to_equivalent_diameter(double d);
 };
 
 // The inverse moments free_rotation uses, once per body instead of every step.
