@@ -160,7 +160,8 @@ class World {
   std::size_t touching_pairs() const { return touching_; }
   std::uint64_t reorders() const { return reorders_; }  // spatial sorts so far (indices changed)
   std::size_t memory_bytes() const;
-  // Removes particles for which keep(i) is false (free spheres only), keeping order.
+  // Removes particles for which keep(i) is false, keeping order: free spheres only (a clump's
+  // members stay; ClumpSet::remove_if removes whole clumps).
   std::size_t remove_particles_if_not(const std::function<bool(std::size_t)>& keep);
 
   // Per-particle wall contact history (one entry per touched wall feature).
