@@ -85,6 +85,20 @@ TEST(BedDescription, DefaultBedAndGravityPresets) {
   EXPECT_DOUBLE_EQ(read_bed_description(vec).gravity.x(), 0.1);
 }
 
+// Every shipped bed description reads, and its material file is there.
+TEST(BedDescription, EveryShippedBedReads) {
+  int files = 0;
+  for (const auto& e : fs::directory_iterator("config/beds")) {
+    if (e.path().extension() != ".yaml") continue;
+    ++files;
+    BedDescription d;
+    ASSERT_NO_THROW(d = read_bed_description(e.path().string())) << e.path();
+    EXPECT_TRUE(fs::is_regular_file(d.material_file)) << e.path() << ": " << d.material_file;
+    EXPECT_GT(d.depth, 0) << e.path();
+  }
+  EXPECT_GE(files, 6);
+}
+
 TEST(BedDescription, RefusalsNameFileKeyAndLine) {
   const std::string dir = temp_dir("refusals");
   // unknown key, on line 3
