@@ -656,13 +656,7 @@ void write_material_yaml(const std::string& path, const AorCalibrationResult& r,
   if (!c.size_distribution_yaml.empty())
     e << YAML::Key << "size_distribution" << YAML::Value << YAML::Load(c.size_distribution_yaml);
   // a clump shape file relative to the written file, as its readers resolve it
-  std::string shape = c.shape;
-  if (shape != "sphere" && !shape.empty()) {
-    std::error_code ec;
-    const fs::path from = fs::absolute(fs::path(path).parent_path(), ec);
-    const fs::path rel = fs::absolute(c.shape_path(), ec).lexically_normal().lexically_relative(from.lexically_normal());
-    if (!rel.empty()) shape = rel.string();
-  }
+  const std::string shape = c.shape == "sphere" ? c.shape : path_relative_to_file_of(c.shape_path(), path);
   e << YAML::Key << "shape" << YAML::Value << shape;
   e << YAML::EndMap;
   e << YAML::Key << "contact" << YAML::Value << YAML::BeginMap;
@@ -780,12 +774,8 @@ MaterialFile read_material_yaml(const std::string& path) {
       if (!(m.d50 > 0)) throw std::invalid_argument(path + ": particles.d50: must be > 0");
     }
     if (p["size_distribution"]) m.size_distribution_yaml = YAML::Dump(p["size_distribution"]);
-    if (p["shape"]) m.shape = p["shape"].as<std::string>();
     // a clump shape file relative to the material file (as write_material_yaml writes it)
-    if (m.shape != "sphere" && !m.shape.empty() && !fs::path(m.shape).is_absolute()) {
-      const fs::path rel = fs::path(path).parent_path() / m.shape;
-      if (fs::exists(rel)) m.shape = rel.lexically_normal().string();
-    }
+    if (p["shape"]) m.shape = path_from_file_of(p["shape"].as<std::string>(), path);
   }
   if (const YAML::Node c = root["contact"]) {
     if (!c.IsMap()) throw std::invalid_argument(path + ": contact: not a map");

@@ -30,4 +30,11 @@ std::string path_relative_to_file_of(const std::string& target, const std::strin
   return path_relative_to(target, fs::path(file).parent_path().string());
 }
 
+std::string path_from_file_of(const std::string& path, const std::string& file) {
+  if (path.empty() || fs::path(path).is_absolute()) return path;
+  const fs::path beside = fs::path(file).parent_path() / path;
+  std::error_code ec;
+  return fs::exists(beside, ec) ? beside.lexically_normal().string() : path;
+}
+
 }  // namespace regolith

@@ -13,5 +13,9 @@ namespace regolith {
 std::string path_relative_to(const std::string& target, const std::string& base_dir);
 // The same relative to the folder that holds `file`.
 std::string path_relative_to_file_of(const std::string& target, const std::string& file);
+// The reverse, for a path read from `file`: a relative path that names a file or folder beside
+// `file` (from the folder that holds it) as that path, lexically normalised; an absolute one, or
+// one that names nothing there, as given.
+std::string path_from_file_of(const std::string& path, const std::string& file);
 
 }  // namespace regolith

@@ -19,6 +19,7 @@
 #include <utility>
 
 #include "io/atomic_file.hpp"
+#include "io/portable_path.hpp"
 #include "io/progress_line.hpp"
 #include "io/yaml_section.hpp"
 #include "protocols/config_checks.hpp"
@@ -173,10 +174,7 @@ AorConfig AorConfig::from_yaml(const YAML::Node& n, const std::string& file) {
     p.num("fill_max_volume_fraction", c.fill_max_volume_fraction);
     p.finish();
     // A clump template path relative to the config file.
-    if (c.shape != "sphere" && !file.empty() && !fs::path(c.shape).is_absolute()) {
-      const fs::path rel = fs::path(file).parent_path() / c.shape;
-      if (fs::exists(rel)) c.shape = rel.string();
-    }
+    if (c.shape != "sphere" && !file.empty()) c.shape = path_from_file_of(c.shape, file);
   }
   read_material(top.sub("material"), c.material);
   read_material(top.sub("wall_material"), c.wall_material);

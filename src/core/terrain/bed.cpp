@@ -441,12 +441,7 @@ void check_against_material(Bed::Impl& b) {
   b.dmin = psd.min();
   b.dmax = psd.max();
   // The grains' shape, and the material's: a material is calibrated for one shape of grain.
-  auto resolve_shape = [](const std::string& shape, const std::string& relative_to) -> std::string {
-    if (shape.empty() || shape == "sphere") return "sphere";
-    if (fs::path(shape).is_absolute()) return shape;
-    return (fs::path(relative_to).parent_path() / shape).lexically_normal().string();
-  };
-  const std::string calibrated = resolve_shape(b.material.shape, b.material.path);
+  const std::string calibrated = b.material.shape.empty() ? "sphere" : b.material.shape;
   b.shape = d.shape.empty() ? calibrated : d.shape;
   const std::string shape_key = d.shape.empty() ? "material particles.shape" : "particles.shape";
   auto same_shape = [](const std::string& x, const std::string& y) {

@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "io/portable_path.hpp"
 #include "io/yaml_section.hpp"
 
 namespace regolith {
@@ -103,6 +104,7 @@ CalibratedMaterial parse(const YAML::Node& root, const std::string& path) {
     p.num("d50", m.d50);
     if (const YAML::Node sd = p.raw("size_distribution"); sd && !sd.IsNull()) m.size_distribution_yaml = YAML::Dump(sd);
     p.str("shape", m.shape);
+    if (m.shape != "sphere") m.shape = path_from_file_of(m.shape, path);  // a clump file beside this one
     p.finish();
     if (m.d50 < 0 || (m.d50 == 0 && root["particles"] && root["particles"]["d50"]))
       p.fail("particles.d50", "must be > 0 (m)");

@@ -28,7 +28,7 @@ struct CalibratedMaterial {
   bool has_wall_material = false;
   double d50 = 0;                   // m, the particle scale the calibration ran at; 0 = not given
   std::string size_distribution_yaml;  // the calibration's size distribution ("" = not given)
-  std::string shape;                // "" = not given
+  std::string shape;                // "" = not given; a clump file's path from this file's folder
   ContactModelSpec contact;
   Interaction particle_particle, particle_wall;
   double calibration_gravity = 0;   // m/s^2 of the calibration runs; 0 = not given
