@@ -556,6 +556,10 @@ void free_rotation(Quat& q, Vec3& pi, const RotorCoeffs& rc, double dt) {
 }
 
 // ------------------------------------------------------------------------------- clump set
+ClumpSet::Body ClumpSet::body_of_template(int ti, const ClumpTemplate& T, double rho, std::size_t first) {
+  return Body{ti, rho * T.volume, rho * T.moments, first, T.offsets.size(), RotorCoeffs(rho * T.moments)};
+}
+
 ClumpSet& ClumpSet::of(World& w) {
   if (auto* c = dynamic_cast<ClumpSet*>(w.body_dynamics())) return *c;
   if (w.body_dynamics()) throw std::logic_error("clumps: the world already has other body dynamics");
@@ -587,7 +591,7 @@ int ClumpSet::add(World& w, int ti, int material, const Vec3& x, const Quat& q_i
   const double rho = w.materials().material(material).density;
   const Quat q = q_in.normalized();
   const Mat3 R = q.toRotationMatrix();
-  Body b{ti, rho * T.volume, rho * T.moments, index_.size(), T.offsets.size(), RotorCoeffs(rho * T.moments)};
+  Body b = body_of_template(ti, T, rho, index_.size());
   State s{x, v, q, R * b.I.asDiagonal() * R.transpose() * omega, Vec3::Zero(), Vec3::Zero()};
   const int bi = int(body_.size());
   const double rep = b.I.mean();  // representative member inertia (see the header)
@@ -844,6 +848,8 @@ void ClumpSet::take_slots(const std::vector<std::uint32_t>& from, const std::vec
   std::vector<std::size_t> index;
   std::vector<std::uint64_t> id;
   std::vector<std::uint32_t> body_of(n), slot(n);
+  index.reserve(index_.size());
+  id.reserve(id_.size());
   for (std::size_t t = 0; t < n; ++t) {
     const std::size_t o = from[t];
     body[t] = body_[o];
@@ -969,7 +975,7 @@ ClumpSet& ClumpSet::adopt(World& w, const Composition& c) {
     if (c.member_ids[b].size() != T.offsets.size())
       throw std::invalid_argument(what + ": " + std::to_string(c.member_ids[b].size()) + " members, its template has " +
                                   std::to_string(T.offsets.size()));
-    Body body{ti, 0, Vec3::Zero(), set->index_.size(), T.offsets.size(), RotorCoeffs()};
+    const std::size_t first = set->index_.size();
     for (std::uint64_t id : c.member_ids[b]) {
       auto it = where.find(id);
       if (it == where.end() || p.body[it->second] != int(b))
@@ -978,11 +984,8 @@ ClumpSet& ClumpSet::adopt(World& w, const Composition& c) {
       set->id_.push_back(id);
     }
     // the mass properties as add() derives them, from the members' material
-    const std::size_t i0 = set->index_[body.first];
-    const double rho = w.materials().material(p.material[i0]).density;
-    body.mass = rho * T.volume;
-    body.I = rho * T.moments;
-    body.rotor = RotorCoeffs(body.I);
+    const std::size_t i0 = set->index_[first];
+    const Body body = body_of_template(ti, T, w.materials().material(p.material[i0]).density, first);
     if (p.mass[i0] != body.mass)
       throw std::invalid_argument(what + ": its members' mass " + std::to_string(p.mass[i0]) + " kg is not the " +
                                   std::to_string(body.mass) + " kg of its template and material");

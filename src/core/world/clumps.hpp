@@ -202,6 +202,9 @@ class ClumpSet : public BodyDynamics {
     std::size_t first, count;  // members: [first, first + count) of the member arrays
     RotorCoeffs rotor;    // of I
   };
+  // A body of template ti (T) and material density rho, its members from index_[first]: the one
+  // derivation of its mass properties (add, adopt).
+  static Body body_of_template(int ti, const ClumpTemplate& T, double rho, std::size_t first);
   // row: the first member's row when the members are consecutive rows, kIndexed: from index_
   static constexpr std::size_t kIndexed = ~std::size_t(0);
   // The per-body arrays (body_, state_, fresh_, the member runs of index_ and id_) are kept in
