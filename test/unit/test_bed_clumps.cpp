@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include <yaml-cpp/yaml.h>
+
 #include "geometry/wall.hpp"
 #include "protocols/plate_sinkage.hpp"
 #include "protocols/shear_test.hpp"
@@ -218,4 +220,25 @@ TEST(ClumpBed, RefusesWhatItCannotDo) {
   const ShearTestResult r = run_shear_test(soil_bin_of(bed), sc);
   EXPECT_FALSE(r.ok);
   EXPECT_NE(r.error.find("clumps"), std::string::npos) << r.error;
+}
+
+// A bed that names its clump shape itself (a sphere-calibrated material of the package, forced)
+// saves that shape as it saves the material, package-relative, and loads it back.
+TEST(ClumpBed, ExplicitShapeIsSavedPackageRelative) {
+  BedDescription d = clump_description();
+  d.material_file = fs::absolute("config/materials/fjs1_calibrated.yaml").string();
+  d.size_distribution_yaml = "{type: monodisperse, units: mm, diameter: 3}";
+  d.shape = fs::absolute("config/clumps/fjs1_mix.yaml").string();
+  d.force = true;
+  d.settling.max_time = 0.05;
+  const std::unique_ptr<Bed> a = Bed::prepare(d);
+  const std::string dir = temp_dir("clump_explicit_shape");
+  a->save(dir + "/bed.yaml");
+  const YAML::Node saved = YAML::LoadFile(dir + "/bed.yaml");
+  EXPECT_EQ(saved["description"]["particles"]["shape"].as<std::string>(), "config/clumps/fjs1_mix.yaml")
+      << "the shape must be named within the package, not by this machine's path";
+  const std::unique_ptr<Bed> b = Bed::load(dir + "/bed.yaml");
+  const auto& ca = dynamic_cast<const ClumpSet&>(*std::as_const(a->world()).body_dynamics());
+  const auto& cb = dynamic_cast<const ClumpSet&>(*std::as_const(b->world()).body_dynamics());
+  EXPECT_EQ(ca.bodies(), cb.bodies());
 }

@@ -99,6 +99,14 @@ std::string checkpoint_path_for(const std::string& bed_file) {
 std::string description_yaml(const Bed::Impl& b) {
   BedDescription d = b.desc;
   d.material_file = b.material_ref;
+  // An explicit clump shape inside the package is named as the material is, package-relative
+  // (load() resolves it under the package root the material is found in), not by this
+  // machine's path.
+  if (!d.shape.empty() && d.shape != "sphere") {
+    std::string kind, ref;
+    bed_detail::reference_of(d.shape, kind, ref);
+    if (kind == "package" && b.material_kind == "package") d.shape = ref;
+  }
   return d.to_yaml();
 }
 
@@ -289,6 +297,9 @@ std::unique_ptr<Bed> Bed::load(const std::string& path) {
     for (const fs::path& r : roots)
       if (!r.empty() && fs::is_regular_file(r / b.material_ref, ec)) {
         resolved = (r / b.material_ref).string();
+        // a relative explicit shape is package-relative (description_yaml)
+        if (!b.desc.shape.empty() && b.desc.shape != "sphere" && fs::path(b.desc.shape).is_relative())
+          b.desc.shape = (r / b.desc.shape).lexically_normal().string();
         break;
       }
     if (resolved.empty())
