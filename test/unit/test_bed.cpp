@@ -318,9 +318,7 @@ TEST(BedPreparation, CompactionPressesToItsTargetAndParksThePlate) {
   d.compaction.max_time = 0.3;
   std::vector<double> pressures;
   const std::unique_ptr<Bed> bed = Bed::prepare(d, [&](const BedProgress& p) {
-    if (p.phase != "compaction") return;
-    const auto at = p.message.find("pressure ");
-    if (at != std::string::npos) pressures.push_back(std::stod(p.message.substr(at + 9)));
+    if (const double at = bed_test::compaction_pressure(p); at >= 0) pressures.push_back(at);
   });
   const BedStats s = bed->stats();
   for (const auto& w : s.warnings) ADD_FAILURE() << w;

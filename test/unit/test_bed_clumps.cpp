@@ -1,6 +1,6 @@
 // A soil bed of clumps (terrain/bed.hpp, BedDescription::shape): seed 000's four shape classes
 // rained, settled and levelled whole; porosity against an independent count of points inside the
-// spheres' union; save, load and reset to the bit; and the refusals: a shape the material was not
+// spheres' union; compaction; save, load and reset to the bit; and the refusals: a shape the material was not
 // calibrated with, a spread of sizes, and the protocols that need single spheres.
 #include <gtest/gtest.h>
 
@@ -241,4 +241,25 @@ TEST(ClumpBed, ExplicitShapeIsSavedPackageRelative) {
   const auto& ca = dynamic_cast<const ClumpSet&>(*std::as_const(a->world()).body_dynamics());
   const auto& cb = dynamic_cast<const ClumpSet&>(*std::as_const(b->world()).body_dynamics());
   EXPECT_EQ(ca.bodies(), cb.bodies());
+}
+
+// The compaction plate presses a bed of clumps to its target pressure, is parked, and leaves the
+// bed at least as dense as the same rain uncompacted.
+TEST(ClumpBed, CompactionPressesToItsTarget) {
+  BedDescription d = clump_description();
+  d.compaction.enabled = true;
+  d.compaction.target_pressure = 2000;  // Pa: about five times the deposit's weight per area
+  d.compaction.speed = 0.05;
+  d.compaction.max_time = 0.4;
+  double most = 0;
+  const std::unique_ptr<Bed> bed =
+      Bed::prepare(d, [&](const BedProgress& p) { most = std::max(most, bed_test::compaction_pressure(p)); });
+  const BedStats s = bed->stats();
+  for (const auto& w : s.warnings) ADD_FAILURE() << w;
+  EXPECT_GE(most, 2000.0);
+  const Wall& plate = *std::as_const(bed->world()).walls()[5];
+  EXPECT_EQ(plate.name, "compaction_plate");
+  EXPECT_FALSE(plate.enabled);
+  EXPECT_LE(s.core_porosity, clump_bed()->stats().core_porosity + 0.01);
+  EXPECT_GT(s.grains, 0u);
 }

@@ -44,6 +44,13 @@ std::string refusal(F f) {
   return "";
 }
 
+// The plate pressure a compaction progress report gives ("... pressure P Pa ..."), or -1.
+inline double compaction_pressure(const BedProgress& p) {
+  if (p.phase != "compaction") return -1;
+  const auto at = p.message.find("pressure ");
+  return at == std::string::npos ? -1 : std::stod(p.message.substr(at + 9));
+}
+
 // A fresh folder under the system's temporary folder (per process: suites may run side by side).
 inline std::string temp_dir(const std::string& name) {
   const auto p = std::filesystem::temp_directory_path() /
