@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 namespace {
@@ -159,6 +160,9 @@ TEST(Recordings, ValidSetWithSeriesBagAndUnknownKeys) {
   const Recording& tx = *s.find("triax-10k");
   EXPECT_DOUBLE_EQ(tx.condition("confining_stress_pa"), 10000);
   EXPECT_DOUBLE_EQ(tx.condition("temperature_k"), 293);  // unknown, kept
+  EXPECT_DOUBLE_EQ(tx.condition("particle_diameter_m"), 0.004);
+  EXPECT_EQ(tx.text_conditions.at("sample_shape"), "cuboid");
+  EXPECT_EQ(tx.text_conditions.at("lateral_boundary"), "rigid_platens");
   EXPECT_DOUBLE_EQ(tx.measured_value("peak_deviatoric_stress_pa"), 65000);
   EXPECT_DOUBLE_EQ(tx.uncertainty_of("peak_deviatoric_stress_pa"), 2500);
   EXPECT_FALSE(tx.has_measured("residual_deviatoric_stress_pa"));  // not recorded: left out
@@ -185,8 +189,23 @@ TEST(Recordings, ValidSetWithSeriesBagAndUnknownKeys) {
   EXPECT_TRUE(has_warning(s, "manifest.yaml:5: unknown top-level key 'notes'")) << all_warnings(s);
   EXPECT_TRUE(has_warning(s, "manifest.yaml:19: recording 'triax-10k': unknown condition 'temperature_k'"))
       << all_warnings(s);
-  EXPECT_TRUE(has_warning(s, "manifest.yaml:25: recording 'triax-10k': unknown key 'operator'")) << all_warnings(s);
+  EXPECT_TRUE(has_warning(s, "manifest.yaml:28: recording 'triax-10k': unknown key 'operator'")) << all_warnings(s);
   EXPECT_TRUE(has_warning(s, "bag 'wheel-slip-20.bag' not found")) << all_warnings(s);
+}
+
+// A text condition outside its choices is kept and named in a warning with the choices.
+TEST(Recordings, TextConditionOutsideItsChoicesIsWarned) {
+  const auto dir = std::filesystem::temp_directory_path() / "regolith_test_recordings_choices";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "manifest.yaml") << "material: m\nrecordings:\n"
+                                          "  - id: t\n    test: triaxial\n"
+                                          "    conditions: {confining_stress_pa: 5000, gravity_m_s2: 9.81, sample_shape: sphere}\n"
+                                          "    measured: {peak_deviatoric_stress_pa: 20000}\n";
+  const RecordingSet s = load_recording_set(dir.string());
+  EXPECT_EQ(s.recordings.at(0).text_conditions.at("sample_shape"), "sphere");
+  EXPECT_TRUE(has_warning(s, "recording 't': sample_shape 'sphere' is not one of cylinder, cuboid (kept)")) << all_warnings(s);
+  std::filesystem::remove_all(dir);
 }
 
 struct BadCase {

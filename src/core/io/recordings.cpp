@@ -62,7 +62,7 @@ const std::vector<Names>& known_conditions_table() {
       {"gravity_m_s2", "method", "particle_diameter_m", "funnel_outlet_diameter_m", "funnel_height_m",
        "cylinder_diameter_m", "lift_speed_m_s", "plate_diameter_m", "plate", "mass_kg"},
       {"confining_stress_pa", "gravity_m_s2", "sample_height_m", "sample_diameter_m", "porosity",
-       "axial_strain_rate_1_s"},
+       "axial_strain_rate_1_s", "particle_diameter_m", "sample_shape", "lateral_boundary"},
       {"gravity_m_s2", "normal_load_n", "slip", "wheel_radius_m", "wheel_width_m", "grouser_count",
        "grouser_height_m", "angular_velocity_rad_s"},
       {"gravity_m_s2", "plate_shape", "plate_width_m", "plate_length_m", "penetration_rate_m_s",
@@ -75,7 +75,7 @@ const std::vector<Names>& known_conditions_table() {
 }
 
 const std::vector<Names>& text_conditions_table() {
-  static const std::vector<Names> t{{"method", "plate"}, {}, {}, {"plate_shape", "soil"}, {"soil"}};
+  static const std::vector<Names> t{{"method", "plate"}, {"sample_shape", "lateral_boundary"}, {}, {"plate_shape", "soil"}, {"soil"}};
   return t;
 }
 
@@ -101,8 +101,13 @@ const std::vector<Names>& series_table() {
   return t;
 }
 
-const Names kMethods{"funnel", "cylinder_lift"};
-const Names kPlateShapes{"circle", "square", "rectangle"};
+// The values a text condition may take (another is kept, with a warning).
+const std::vector<std::pair<std::string, Names>> kTextChoices{
+    {"method", {"funnel", "cylinder_lift"}},
+    {"plate_shape", {"circle", "square", "rectangle"}},
+    {"sample_shape", {"cylinder", "cuboid"}},
+    {"lateral_boundary", {"membrane", "rigid_platens"}},
+};
 
 bool contains(const Names& v, const std::string& s) { return std::find(v.begin(), v.end(), s) != v.end(); }
 
@@ -117,9 +122,9 @@ bool known_observable(std::size_t test, const std::string& name) {
   return contains(measured_table()[test], name);
 }
 
-std::string join(const Names& v) {
+std::string join(const Names& v, const std::string& separator = ",") {
   std::string s;
-  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? "," : "") + v[i];
+  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? separator : "") + v[i];
   return s;
 }
 
@@ -278,10 +283,9 @@ Recording parse_recording(const Ctx& c, const YAML::Node& item, std::size_t inde
     const bool known = contains(known_conditions_table()[t], e.key);
     if (contains(text_conditions_table()[t], e.key)) {
       const std::string v = scalar_string(c, e, key);
-      if (e.key == "method" && !contains(kMethods, v))
-        warn(c, value_line(e), rec + ": method '" + v + "' is not one of funnel, cylinder_lift (kept)");
-      if (e.key == "plate_shape" && !contains(kPlateShapes, v))
-        warn(c, value_line(e), rec + ": plate_shape '" + v + "' is not one of circle, square, rectangle (kept)");
+      for (const auto& [name, allowed] : kTextChoices)
+        if (e.key == name && !contains(allowed, v))
+          warn(c, value_line(e), rec + ": " + name + " '" + v + "' is not one of " + join(allowed, ", ") + " (kept)");
       r.text_conditions[e.key] = v;
       continue;
     }

@@ -17,6 +17,9 @@ recordings:
       gravity_m_s2: 9.81
       porosity: 0.4
       temperature_k: 293          # unknown condition: kept, reported
+      particle_diameter_m: 0.004  # the optional conditions of FORMAT.md: no warning
+      sample_shape: cuboid
+      lateral_boundary: rigid_platens
     measured:
       peak_deviatoric_stress_pa: 65000
       peak_deviatoric_stress_pa_std: 2500
