@@ -134,6 +134,11 @@ find_package(GTest REQUIRED)
 file(GLOB REGOLITH_GTESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/unit/test_*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/test/physics/test_*.cpp)
 add_custom_target(regolith_tests)
+# The concealed-data proofs of the mismatch analysis take minutes of CPU per case: these (gtest
+# filters) carry the label "long" (scripts/test.sh leaves them out; run them with `ctest -L long`);
+# the rest of each binary runs with the suite.
+set(REGOLITH_LONG_PART_test_discrepancy_concealed "*NullSet*:*Adhesion*:*Pair*:*Cementation*")
+set(REGOLITH_LONG_PART_test_discrepancy_aor "*Adhesion*")
 foreach(test_src ${REGOLITH_GTESTS})
   get_filename_component(test_name ${test_src} NAME_WE)
   add_executable(${test_name} ${test_src})
@@ -142,13 +147,12 @@ foreach(test_src ${REGOLITH_GTESTS})
     target_link_libraries(${test_name} regolith_bullet)
   endif()
   target_compile_options(${test_name} PRIVATE ${REGOLITH_OPT_FLAGS})
-  if(test_name STREQUAL "test_discrepancy_concealed")
-    # The concealed-data proofs of the mismatch analysis take minutes of CPU per case: the
-    # rolling-resistance case runs with the suite, the null and adhesion cases carry the label
-    # "long" (scripts/test.sh leaves them out; run them with `ctest -L long`).
-    add_test(NAME ${test_name} COMMAND ${test_name} --gtest_filter=*RollingResistance*
+  if(DEFINED REGOLITH_LONG_PART_${test_name})
+    # the part of the binary that takes minutes of CPU per case carries the label "long"
+    set(long_part "${REGOLITH_LONG_PART_${test_name}}")
+    add_test(NAME ${test_name} COMMAND ${test_name} --gtest_filter=-${long_part}
              WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
-    add_test(NAME ${test_name}_long COMMAND ${test_name} --gtest_filter=-*RollingResistance*
+    add_test(NAME ${test_name}_long COMMAND ${test_name} --gtest_filter=${long_part}
              WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
     set_tests_properties(${test_name}_long PROPERTIES LABELS long
                          ENVIRONMENT "OMP_NUM_THREADS=2;OMP_WAIT_POLICY=passive")

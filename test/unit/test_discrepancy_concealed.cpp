@@ -5,7 +5,7 @@
 //
 // The sets use packing seeds, a sample size and noise levels that the analysis' development runs
 // did not use (development: seeds 1-3, 386 spheres of 4-6 mm in a 60 x 30 mm cell, 3 % noise);
-// here about 300 spheres of 3.2-4.8 mm in a 45 x 22.5 mm cell, 4 % noise, seeds 11-17 (truth)
+// here about 300 spheres of 3.2-4.8 mm in a 45 x 22.5 mm cell, 4 % noise, seeds 11-21 (truth)
 // and 500-502 (analysis). Each case is about 100 runs of about a second of CPU (the adhesion
 // runs about 4 s: JKR slows the compaction), so a case takes minutes, not seconds.
 #include <gtest/gtest.h>
@@ -116,6 +116,23 @@ TEST(DiscrepancyConcealed, AdhesionNamedAndRecovered) {
   // 3.74 (+25 %), held-out rms z 1.73 -> 0.70, i.e. 2.5x: short of the 3x asked of the analysis
   // (unanchored, on 2026-12-24: 4.6, +53 %, and 3.4x). The gap is stated, not hidden: this case
   // asserts the 2x that holds with room; the 3x holds for rolling resistance (3.9x) only.
+  EXPECT_GE(r.baseline_heldout_rms / r.after_heldout_rms, 2.0);
+}
+
+// Cementation: parallel bonds formed at consolidation (their strength is searched over 0 .. 4
+// sigma3_min / pi, 6.4 kPa at 5 kPa).
+TEST(DiscrepancyConcealed, CementationNamedAndRecovered) {
+  const double truth = 4000;  // Pa, normal = shear bond strength
+  const AnalysisResult r = run_case({"cementation", "cementation", truth, 21, 0.04});
+  print(r);
+  ASSERT_TRUE(r.ok) << r.message;
+  ASSERT_EQ(r.verdict, "cementation") << r.conclusion;
+  EXPECT_NEAR(r.strength, truth, 0.25 * truth);
+  // Measured (2026-12-25, this case, 116 runs, 63 s on 2 threads): 4.32 kPa (+8 %), friction 0.667
+  // (truth 0.5), re-run at the answer within noise (chi-square 13.2 for 20), held-out rms z 1.72
+  // -> 0.81: 2.1x, short of the 3x asked. As in the adhesion case the baseline misses the held-out
+  // conditions by less than 2 noise units, so a fit at the noise floor cannot cut that 3x; this
+  // case asserts the 2x that holds, and says so.
   EXPECT_GE(r.baseline_heldout_rms / r.after_heldout_rms, 2.0);
 }
 

@@ -27,7 +27,8 @@ for c in $CASES; do
     null) gen null none 0 21 0.03 ;;
     rolling) gen rolling rolling_resistance 0.3 22 0.03 ;;
     adhesion) gen adhesion adhesion 2.0 23 0.03 ;;
-    bonds) gen bonds cementation 15000 24 0.03 ;;
+    # (bond strengths are searched over 0 .. 4 sigma3_min / pi, 6.4 kPa at 5 kPa: the truth lies inside)
+    bonds) gen bonds cementation 4000 24 0.03 ;;
     qhe)  # seed 002's measured peaks against friction-only spheres, half-size sample
       mkdir -p $R/qhe-triaxial
       /usr/bin/time -f "%e s wall, %U s user" -o $R/qhe-triaxial/time.txt \
