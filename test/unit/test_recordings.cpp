@@ -198,13 +198,15 @@ TEST(Recordings, TextConditionOutsideItsChoicesIsWarned) {
   const auto dir = std::filesystem::temp_directory_path() / "regolith_test_recordings_choices";
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
-  std::ofstream(dir / "manifest.yaml") << "material: m\nrecordings:\n"
-                                          "  - id: t\n    test: triaxial\n"
-                                          "    conditions: {confining_stress_pa: 5000, gravity_m_s2: 9.81, sample_shape: sphere}\n"
-                                          "    measured: {peak_deviatoric_stress_pa: 20000}\n";
+  std::ofstream(dir / "manifest.yaml")
+      << "material: m\nrecordings:\n"
+         "  - id: t\n    test: triaxial\n"
+         "    conditions: {confining_stress_pa: 5000, gravity_m_s2: 9.81, sample_shape: sphere}\n"
+         "    measured: {peak_deviatoric_stress_pa: 20000}\n";
   const RecordingSet s = load_recording_set(dir.string());
   EXPECT_EQ(s.recordings.at(0).text_conditions.at("sample_shape"), "sphere");
-  EXPECT_TRUE(has_warning(s, "recording 't': sample_shape 'sphere' is not one of cylinder, cuboid (kept)")) << all_warnings(s);
+  EXPECT_TRUE(has_warning(s, "recording 't': sample_shape 'sphere' is not one of cylinder, cuboid (kept)"))
+      << all_warnings(s);
   std::filesystem::remove_all(dir);
 }
 

@@ -75,7 +75,8 @@ const std::vector<Names>& known_conditions_table() {
 }
 
 const std::vector<Names>& text_conditions_table() {
-  static const std::vector<Names> t{{"method", "plate"}, {"sample_shape", "lateral_boundary"}, {}, {"plate_shape", "soil"}, {"soil"}};
+  static const std::vector<Names> t{
+      {"method", "plate"}, {"sample_shape", "lateral_boundary"}, {}, {"plate_shape", "soil"}, {"soil"}};
   return t;
 }
 
