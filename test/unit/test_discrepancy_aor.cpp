@@ -318,7 +318,7 @@ TEST(DiscrepancyAor, RollingResistanceNamedAndRecovered) {
 // seeds and noise are not those of the development set (bench/results/mismatch/aor-adhesion-2000:
 // truth seed 23, noise seed 93, 1.0 deg, analysis seed 310).
 TEST(DiscrepancyAor, AdhesionNamedAndRecovered) {
-  const double truth = 0.03;  // J/m^2: a JKR pull-off of about 5 weights of a 3 mm grain at 1.62 m/s^2
+  const double truth = 0.03;  // J/m^2: a JKR pull-off of about 1.7 weights of a 3 mm grain at 1.62 m/s^2
   Case k{"adhesion", "adhesion", truth, 51, 1406, 0.8};
   k.baseline = kAdhesionBaseline;
   k.pile = rolling_pile;
